@@ -1,0 +1,15 @@
+# Each family: include/ and src/ hold the algorithm core (no middleware); component/ holds
+# the adapters to topics, built as a shared library the container loads at run time.
+add_subdirectory(terrain)
+if(FOOTFALL_WITH_SIM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sim/CMakeLists.txt)
+  add_subdirectory(sim)
+endif()
+if(FOOTFALL_WITH_MAPPING AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mapping/CMakeLists.txt)
+  add_subdirectory(mapping)
+endif()
+if(FOOTFALL_WITH_PLANNING AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/planning/CMakeLists.txt)
+  add_subdirectory(planning)
+endif()
+if(FOOTFALL_WITH_CONTROL AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/control/CMakeLists.txt)
+  add_subdirectory(control)
+endif()

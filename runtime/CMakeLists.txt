@@ -1,0 +1,1 @@
+# graph runtime (filled in below)

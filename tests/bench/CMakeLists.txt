@@ -1,0 +1,8 @@
+# One bench_<area> executable per area; each area keeps its own fragment bench_<area>.cmake
+# so the areas never edit the same file.
+foreach(area runtime sim mapping planning control)
+  string(TOUPPER ${area} AREA)
+  if(FOOTFALL_WITH_${AREA} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_${area}.cmake)
+    include(${CMAKE_CURRENT_SOURCE_DIR}/bench_${area}.cmake)
+  endif()
+endforeach()
