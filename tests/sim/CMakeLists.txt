@@ -1,0 +1,1 @@
+footfall_add_gtest(NAME test_depth_camera SOURCES test_depth_camera.cpp LIBS footfall_sim_camera)
