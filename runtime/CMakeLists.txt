@@ -1,1 +1,20 @@
-# graph runtime (filled in below)
+# Layer 3: the graph runtime. Knows nothing of robots.
+add_library(footfall_runtime SHARED
+  src/callback_executor.cpp
+  src/clock.cpp
+  src/component.cpp
+  src/component_registry.cpp
+  src/container.cpp
+  src/context.cpp
+  src/dds_participant.cpp
+  src/latency_histogram.cpp
+  src/launch_config.cpp
+  src/logger.cpp
+  src/parameters.cpp
+  src/periodic_loop.cpp
+  src/qos.cpp
+  src/timers.cpp)
+target_include_directories(footfall_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(footfall_runtime
+  PUBLIC footfall_msgs fastrtps fastcdr spdlog::spdlog fmt::fmt Threads::Threads
+  PRIVATE yaml-cpp ${CMAKE_DL_LIBS})

@@ -1,0 +1,317 @@
+// Topics: one publish API, two transports.
+//
+// In the process, a subscriber receives the publisher's std::shared_ptr<const T> itself:
+// no copy, no serialisation (rclcpp's intra-process manager, without its copies for
+// mixed ownership). Subscribers in other processes or hosts receive it through the one
+// Fast DDS DataWriter the topic has in this process; a process never receives its own
+// samples back from DDS, so nothing is delivered twice.
+//
+// Delivery in the process is either queued (the callback runs on the subscribing
+// component's strand; a keep-last queue of QoS depth, overflow counted) or inline (the
+// callback runs in the publisher's thread before Publish() returns: the control loop's
+// path, for short non-blocking callbacks only).
+#pragma once
+
+#include <atomic>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <typeindex>
+#include <vector>
+
+#include "footfall/runtime/callback_executor.hpp"
+#include "footfall/runtime/dds_participant.hpp"
+#include "footfall/runtime/logger.hpp"
+#include "footfall/runtime/message_pool.hpp"
+#include "footfall/runtime/message_traits.hpp"
+#include "footfall/runtime/qos.hpp"
+
+namespace footfall::runtime {
+
+enum class Delivery { kQueued, kInline };
+
+struct SubscriptionOptions {
+  Delivery delivery = Delivery::kQueued;
+};
+
+/// Counters a topic keeps, for `topic info` and tests.
+struct TopicCounters {
+  std::uint64_t published = 0;        ///< samples published in this process
+  std::uint64_t sent_to_dds = 0;      ///< of those, written to DDS (a remote reader existed)
+  std::uint64_t received_from_dds = 0;
+  std::uint64_t dds_write_failures = 0;
+};
+
+class TopicEntryBase {
+ public:
+  TopicEntryBase(std::string name, std::type_index type, std::string dds_type_name)
+      : name_(std::move(name)), type_(type), dds_type_name_(std::move(dds_type_name)) {}
+  virtual ~TopicEntryBase() = default;
+  const std::string& name() const { return name_; }
+  std::type_index type() const { return type_; }
+  const std::string& dds_type_name() const { return dds_type_name_; }
+  virtual std::size_t local_subscriptions() const = 0;
+  virtual int remote_readers() const = 0;
+  virtual int remote_writers() const = 0;
+  virtual TopicCounters counters() const = 0;
+
+ private:
+  std::string name_;
+  std::type_index type_;
+  std::string dds_type_name_;
+};
+
+/// The receiving end inside the process. Owned by the topic's snapshot list and by the
+/// component's Subscription handle; deactivated when the handle goes.
+template <class T>
+class SubscriptionCore : public std::enable_shared_from_this<SubscriptionCore<T>> {
+ public:
+  using Callback = std::function<void(const std::shared_ptr<const T>&)>;
+
+  SubscriptionCore(std::string topic, Callback cb, Delivery delivery, int depth,
+                   std::shared_ptr<Strand> strand)
+      : topic_(std::move(topic)), cb_(std::move(cb)), delivery_(delivery),
+        depth_(static_cast<std::size_t>(depth)), strand_(std::move(strand)) {}
+
+  /// Any thread. Inline: runs the callback now. Queued: enqueues (keep-last).
+  void Deliver(const std::shared_ptr<const T>& msg) {
+    if (!active_.load(std::memory_order_acquire)) return;
+    received_.fetch_add(1, std::memory_order_relaxed);
+    if (delivery_ == Delivery::kInline) {
+      Invoke(msg);
+      return;
+    }
+    bool schedule = false;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (queue_.size() >= depth_) {
+        queue_.pop_front();
+        dropped_.fetch_add(1, std::memory_order_relaxed);
+      }
+      queue_.push_back(msg);
+      if (!drain_scheduled_) drain_scheduled_ = schedule = true;
+    }
+    if (schedule) {
+      std::weak_ptr<SubscriptionCore> weak = this->shared_from_this();
+      strand_->Post([weak] {
+        if (auto self = weak.lock()) self->Drain();
+      });
+    }
+  }
+
+  /// Stops deliveries and waits for a callback running on another thread to finish.
+  void Deactivate() {
+    active_.store(false, std::memory_order_release);
+    for (int i = 0; i < 100000 && in_flight_.load() > 0; ++i) std::this_thread::yield();
+  }
+
+  const std::string& topic() const { return topic_; }
+  std::uint64_t received() const { return received_.load(); }
+  /// Samples dropped because the keep-last queue was full (the callback was too slow).
+  std::uint64_t dropped() const { return dropped_.load(); }
+
+ private:
+  void Drain() {
+    for (;;) {
+      std::shared_ptr<const T> msg;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (queue_.empty()) {
+          drain_scheduled_ = false;
+          return;
+        }
+        msg = std::move(queue_.front());
+        queue_.pop_front();
+      }
+      Invoke(msg);
+    }
+  }
+
+  void Invoke(const std::shared_ptr<const T>& msg) {
+    in_flight_.fetch_add(1, std::memory_order_acq_rel);
+    if (active_.load(std::memory_order_acquire)) {
+      try {
+        cb_(msg);
+      } catch (const std::exception& e) {
+        GetLogger("topic")->error("subscription callback on '{}' threw: {}", topic_, e.what());
+      }
+    }
+    in_flight_.fetch_sub(1, std::memory_order_acq_rel);
+  }
+
+  std::string topic_;
+  Callback cb_;
+  Delivery delivery_;
+  std::size_t depth_;
+  std::shared_ptr<Strand> strand_;
+  std::mutex mutex_;
+  std::deque<std::shared_ptr<const T>> queue_;
+  bool drain_scheduled_ = false;
+  std::atomic<bool> active_{true};
+  std::atomic<int> in_flight_{0};
+  std::atomic<std::uint64_t> received_{0}, dropped_{0};
+};
+
+/// One topic of one type in this process.
+template <class T>
+class TopicEntry final : public TopicEntryBase {
+ public:
+  using Core = SubscriptionCore<T>;
+  using List = std::vector<std::shared_ptr<Core>>;
+
+  TopicEntry(std::string name, DdsParticipant* dds)
+      : TopicEntryBase(std::move(name), typeid(T), MessageTraits<T>::kDdsTypeName),
+        dds_(dds), subs_(std::make_shared<const List>()) {}
+
+  ~TopicEntry() override {
+    reader_.reset();  // stop DDS callbacks before the list goes
+    writer_.reset();
+  }
+
+  /// Creates the DataWriter on first call (cross-process topics only).
+  void EnsureWriter(const QosProfile& qos) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!qos.cross_process || dds_ == nullptr || writer_) return;
+    writer_ = dds_->CreateWriter(name(), dds_type_name(), &NewType, qos);
+    writer_raw_.store(writer_.get(), std::memory_order_release);
+  }
+
+  /// Creates the DataReader on first call (cross-process topics only).
+  void EnsureReader(const QosProfile& qos) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!qos.cross_process || dds_ == nullptr || reader_) return;
+    reader_ = dds_->CreateReader(
+        name(), dds_type_name(), &NewType, qos, [] { return std::static_pointer_cast<void>(std::make_shared<T>()); },
+        [this](std::shared_ptr<void> sample) {
+          received_from_dds_.fetch_add(1, std::memory_order_relaxed);
+          DeliverLocal(std::static_pointer_cast<const T>(sample));
+        });
+  }
+
+  void Add(const std::shared_ptr<Core>& core, Durability durability) {
+    std::shared_ptr<const T> latched;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      auto next = std::make_shared<List>(*std::atomic_load(&subs_));
+      next->push_back(core);
+      std::atomic_store(&subs_, std::shared_ptr<const List>(std::move(next)));
+      if (durability == Durability::kTransientLocal) latched = std::atomic_load(&last_);
+    }
+    if (latched) core->Deliver(latched);  // a late joiner gets the latched sample
+  }
+
+  void Remove(const Core* core) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto next = std::make_shared<List>();
+    for (const auto& c : *std::atomic_load(&subs_))
+      if (c.get() != core) next->push_back(c);
+    std::atomic_store(&subs_, std::shared_ptr<const List>(std::move(next)));
+  }
+
+  /// The publish path: every local subscriber gets the pointer, then DDS if anyone
+  /// outside listens. Allocation-free for inline subscribers.
+  void Publish(const std::shared_ptr<const T>& msg, bool keep_last) {
+    published_.fetch_add(1, std::memory_order_relaxed);
+    if (keep_last) std::atomic_store(&last_, msg);
+    DeliverLocal(msg);
+    DdsWriter* w = writer_raw_.load(std::memory_order_acquire);
+    if (w != nullptr && w->remote_readers() > 0) {
+      if (w->Write(msg.get()))
+        sent_.fetch_add(1, std::memory_order_relaxed);
+      else
+        write_failures_.fetch_add(1, std::memory_order_relaxed);
+    }
+  }
+
+  std::size_t local_subscriptions() const override { return std::atomic_load(&subs_)->size(); }
+  int remote_readers() const override {
+    DdsWriter* w = writer_raw_.load();
+    return w ? w->remote_readers() : 0;
+  }
+  int remote_writers() const override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return reader_ ? reader_->remote_writers() : 0;
+  }
+  TopicCounters counters() const override {
+    return {published_.load(), sent_.load(), received_from_dds_.load(), write_failures_.load()};
+  }
+
+ private:
+  static eprosima::fastdds::dds::TopicDataType* NewType() {
+    return new typename MessageTraits<T>::PubSubType();
+  }
+  void DeliverLocal(const std::shared_ptr<const T>& msg) {
+    const std::shared_ptr<const List> subs = std::atomic_load(&subs_);
+    for (const auto& s : *subs) s->Deliver(msg);
+  }
+
+  DdsParticipant* dds_;
+  mutable std::mutex mutex_;
+  std::shared_ptr<const List> subs_;
+  std::shared_ptr<const T> last_;
+  std::unique_ptr<DdsWriter> writer_;
+  std::atomic<DdsWriter*> writer_raw_{nullptr};
+  std::unique_ptr<DdsReader> reader_;
+  std::atomic<std::uint64_t> published_{0}, sent_{0}, received_from_dds_{0}, write_failures_{0};
+};
+
+/// A component's publisher. Not thread-safe for Borrow(); Publish() is.
+template <class T>
+class Publisher {
+ public:
+  Publisher(TopicEntry<T>* topic, QosProfile qos, std::size_t pool_size)
+      : topic_(topic), qos_(qos), pool_(pool_size) {}
+
+  /// Zero-copy in the process: subscribers receive this very pointer.
+  void Publish(std::shared_ptr<const T> msg) {
+    topic_->Publish(msg, qos_.durability == Durability::kTransientLocal);
+  }
+  /// Copies `msg` into a new shared message first.
+  void Publish(const T& msg) { Publish(std::make_shared<const T>(msg)); }
+
+  /// A preallocated message to fill and Publish(): no allocation on the hot path.
+  std::shared_ptr<T> Borrow() { return pool_.Borrow(); }
+  std::uint64_t pool_grown() const { return pool_.grown(); }
+
+  const std::string& topic() const { return topic_->name(); }
+  const QosProfile& qos() const { return qos_; }
+  std::size_t local_subscriptions() const { return topic_->local_subscriptions(); }
+  int remote_readers() const { return topic_->remote_readers(); }
+  TopicCounters counters() const { return topic_->counters(); }
+
+ private:
+  TopicEntry<T>* topic_;
+  QosProfile qos_;
+  MessagePool<T> pool_;
+};
+
+/// A component's subscription; destroying it stops deliveries.
+template <class T>
+class Subscription {
+ public:
+  Subscription(TopicEntry<T>* topic, std::shared_ptr<SubscriptionCore<T>> core, QosProfile qos)
+      : topic_(topic), core_(std::move(core)), qos_(qos) {}
+  ~Subscription() {
+    topic_->Remove(core_.get());
+    core_->Deactivate();
+  }
+  Subscription(const Subscription&) = delete;
+  Subscription& operator=(const Subscription&) = delete;
+
+  const std::string& topic() const { return topic_->name(); }
+  const QosProfile& qos() const { return qos_; }
+  std::uint64_t received() const { return core_->received(); }
+  std::uint64_t dropped() const { return core_->dropped(); }
+  int remote_writers() const { return topic_->remote_writers(); }
+
+ private:
+  TopicEntry<T>* topic_;
+  std::shared_ptr<SubscriptionCore<T>> core_;
+  QosProfile qos_;
+};
+
+}  // namespace footfall::runtime

@@ -1,0 +1,129 @@
+#include "footfall/runtime/callback_executor.hpp"
+
+#include <exception>
+
+#include "footfall/runtime/logger.hpp"
+
+namespace footfall::runtime {
+
+void Strand::Post(Task task) {
+  bool schedule = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    tasks_.push_back(std::move(task));
+    if (!scheduled_) {
+      scheduled_ = true;
+      schedule = true;
+    }
+  }
+  if (schedule) executor_->Schedule(shared_from_this());
+}
+
+bool Strand::RunSome(int budget) {
+  for (int i = 0; i < budget; ++i) {
+    Task task;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (tasks_.empty()) {
+        scheduled_ = false;
+        return false;
+      }
+      task = std::move(tasks_.front());
+      tasks_.pop_front();
+    }
+    try {
+      task();
+    } catch (const std::exception& e) {
+      failures_.fetch_add(1);
+      GetLogger("executor")->error("callback of '{}' threw: {}", name_, e.what());
+    } catch (...) {
+      failures_.fetch_add(1);
+      GetLogger("executor")->error("callback of '{}' threw a non-std exception", name_);
+    }
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (tasks_.empty()) {
+    scheduled_ = false;
+    return false;
+  }
+  return true;
+}
+
+CallbackExecutor::CallbackExecutor(int threads) : threads_(threads < 0 ? 0 : threads) {}
+
+CallbackExecutor::~CallbackExecutor() { Stop(); }
+
+std::shared_ptr<Strand> CallbackExecutor::CreateStrand(const std::string& name) {
+  return std::shared_ptr<Strand>(new Strand(this, name));
+}
+
+void CallbackExecutor::Start() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (running_) return;
+  running_ = true;
+  stopping_ = false;
+  for (int i = 0; i < threads_; ++i) workers_.emplace_back([this] { WorkerLoop(); });
+}
+
+void CallbackExecutor::Stop() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!running_) return;
+    stopping_ = true;
+  }
+  ready_cv_.notify_all();
+  for (auto& t : workers_) t.join();
+  workers_.clear();
+  std::lock_guard<std::mutex> lock(mutex_);
+  running_ = false;
+}
+
+void CallbackExecutor::Schedule(std::shared_ptr<Strand> strand) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ready_.push_back(std::move(strand));
+  }
+  ready_cv_.notify_one();
+}
+
+void CallbackExecutor::WorkerLoop() {
+  // A strand runs a few tasks per turn, then yields its place, so one busy component
+  // cannot starve the others.
+  constexpr int kBudget = 8;
+  for (;;) {
+    std::shared_ptr<Strand> strand;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      ready_cv_.wait(lock, [&] { return stopping_ || !ready_.empty(); });
+      if (stopping_) return;
+      strand = std::move(ready_.front());
+      ready_.pop_front();
+    }
+    if (strand->RunSome(kBudget)) Schedule(std::move(strand));
+  }
+}
+
+std::size_t CallbackExecutor::RunUntilIdle(std::size_t max_tasks) {
+  std::size_t ran = 0;
+  while (ran < max_tasks) {
+    std::shared_ptr<Strand> strand;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (ready_.empty()) break;
+      strand = std::move(ready_.front());
+      ready_.pop_front();
+    }
+    // One task per turn keeps the global order FIFO across strands.
+    std::size_t before;
+    {
+      std::lock_guard<std::mutex> lock(strand->mutex_);
+      before = strand->tasks_.size();
+    }
+    const bool more = strand->RunSome(1);
+    ran += before > 0 ? 1 : 0;
+    if (more) Schedule(std::move(strand));
+  }
+  return ran;
+}
+
+}  // namespace footfall::runtime

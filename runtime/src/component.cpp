@@ -1,0 +1,86 @@
+#include "footfall/runtime/component.hpp"
+
+#include <fmt/format.h>
+
+namespace footfall::runtime {
+
+QosProfile QosOverride::Apply(QosProfile q) const {
+  if (reliability) q.reliability = *reliability;
+  if (durability) q.durability = *durability;
+  if (depth) q.depth = *depth;
+  if (deadline_s) q.deadline_s = *deadline_s;
+  if (liveliness_lease_s) q.liveliness_lease_s = *liveliness_lease_s;
+  if (cross_process) q.cross_process = *cross_process;
+  return q;
+}
+
+Component::Component(const ComponentOptions& options)
+    : context_(options.context),
+      name_(options.name),
+      logger_(GetLogger(options.name.empty() ? "component" : options.name)),
+      parameters_(options.parameters),
+      remappings_(options.remappings),
+      qos_overrides_(options.qos_overrides) {
+  if (context_ == nullptr)
+    throw std::invalid_argument("component '" + name_ + "': ComponentOptions.context is null");
+  if (name_.empty()) throw std::invalid_argument("component: ComponentOptions.name is empty");
+  strand_ = context_->executor().CreateStrand(name_);
+}
+
+Component::~Component() {
+  for (auto& l : loops_) {
+    l->Stop();
+    context_->UnregisterLoop(l.get());
+  }
+}
+
+void Component::OnStart() {
+  for (auto& l : loops_) l->Start();
+}
+
+void Component::OnStop() {
+  for (auto& l : loops_) {
+    l->Stop();
+  }
+}
+
+std::string Component::ResolveTopic(const std::string& topic) const {
+  auto it = remappings_.find(topic);
+  return it == remappings_.end() ? topic : it->second;
+}
+
+QosProfile Component::EffectiveQos(const std::string& resolved, const QosProfile& code_qos) const {
+  QosProfile q = code_qos;
+  auto it = qos_overrides_.find(resolved);
+  if (it != qos_overrides_.end()) q = it->second.Apply(q);
+  if (auto err = q.Validate(); !err.empty())
+    throw std::invalid_argument(fmt::format("component '{}': topic '{}': QoS {}{}", name_, resolved,
+                                            err, it != qos_overrides_.end() ? " (" + it->second.where + ")" : ""));
+  return q;
+}
+
+std::unique_ptr<Timer> Component::create_timer(double period_s, std::function<void()> callback) {
+  if (!(period_s > 0))
+    throw std::invalid_argument(fmt::format("component '{}': timer period must be > 0 s, got {}", name_, period_s));
+  return context_->timers().Create(context_->clock().type(), SecondsToNs(period_s), strand_,
+                                   std::move(callback));
+}
+
+std::unique_ptr<Timer> Component::create_wall_timer(double period_s, std::function<void()> callback) {
+  if (!(period_s > 0))
+    throw std::invalid_argument(fmt::format("component '{}': timer period must be > 0 s, got {}", name_, period_s));
+  return context_->timers().Create(ClockType::kWall, SecondsToNs(period_s), strand_, std::move(callback));
+}
+
+PeriodicLoop* Component::create_loop(const std::string& name, double period_s,
+                                     PeriodicLoop::TickFn tick, RealtimeOptions options) {
+  if (!(period_s > 0))
+    throw std::invalid_argument(fmt::format("component '{}': loop '{}' period must be > 0 s, got {}",
+                                            name_, name, period_s));
+  loops_.push_back(std::make_unique<PeriodicLoop>(name_ + "." + name, SecondsToNs(period_s),
+                                                  std::move(tick), &context_->clock(), options));
+  context_->RegisterLoop(loops_.back().get());
+  return loops_.back().get();
+}
+
+}  // namespace footfall::runtime
