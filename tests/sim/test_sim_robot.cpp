@@ -1,0 +1,229 @@
+#include "footfall/sim/sim_robot.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "sim_test_util.hpp"
+
+namespace footfall::sim {
+namespace {
+
+using testing::FlatScenario;
+using testing::PlatformScenario;
+
+constexpr double kG = 9.81;
+
+TEST(SimRobot, StandsTenSecondsUnderPositionHold) {
+  SimRobot robot(PlatformScenario());
+  const double z0 = robot.truth().pelvis.translation().z();
+  EXPECT_NEAR(z0, 0.1 + kStandingPelvisHeightM, 2e-3);
+  JointTargets hold;
+  hold.mode = CommandMode::kPosition;
+  hold.position = StandingPose();
+  robot.SetCommand(hold);
+  double zmin = z0, zmax = z0;
+  double max_tilt = 0;
+  for (int i = 0; i < 5000; ++i) {  // 10 s of 2 ms periods
+    robot.Step();
+    const double z = robot.truth().pelvis.translation().z();
+    zmin = std::min(zmin, z);
+    zmax = std::max(zmax, z);
+    const Eigen::Vector3d up = robot.truth().pelvis.linear().col(2);
+    max_tilt = std::max(max_tilt, std::acos(std::min(1.0, up.z())));
+    ASSERT_FALSE(robot.contacts().non_foot_on_terrain) << "at t = " << robot.time();
+    ASSERT_FALSE(robot.contacts().foot_on_forbidden[0] || robot.contacts().foot_on_forbidden[1]);
+  }
+  EXPECT_NEAR(robot.time(), 10.0, 1e-9);
+  EXPECT_EQ(robot.tick(), 5000u);
+  EXPECT_GT(zmin, z0 - 0.03);
+  EXPECT_LT(zmax, z0 + 0.01);
+  EXPECT_LT(max_tilt, 0.05);
+  EXPECT_TRUE(robot.contacts().foot_on_terrain[0]);
+  EXPECT_TRUE(robot.contacts().foot_on_terrain[1]);
+  EXPECT_EQ(robot.contacts().foot_box[0], 1);  // "start" is box 1 (the floor is 0)
+  EXPECT_NEAR(robot.truth().pelvis.translation().x(), 0.0, 0.01);
+}
+
+TEST(SimRobot, AnkleWrenchesSumToTheWeightStanding) {
+  SimRobot robot(FlatScenario());
+  for (int i = 0; i < 1000; ++i) robot.Step();  // 2 s to settle
+  const double weight = robot.total_mass() * kG;
+  EXPECT_NEAR(robot.total_mass(), kTotalMassKg, 1e-9);
+  double sum_fz = 0;
+  for (int i = 0; i < 100; ++i) {
+    robot.Step();
+    const auto& s = robot.sensors();
+    // Feet are flat: the foot axes are the world's, fz is the vertical force.
+    sum_fz += s.left_ankle_wrench.force.z() + s.right_ankle_wrench.force.z();
+  }
+  sum_fz /= 100;
+  EXPECT_NEAR(sum_fz, weight, 0.02 * weight);
+  EXPECT_NEAR(sum_fz, weight, 0.002 * weight) << "static: should be nearly exact";
+  // Symmetric stance: the weight splits evenly, no large horizontal force.
+  const auto& s = robot.sensors();
+  EXPECT_NEAR(s.left_ankle_wrench.force.z(), s.right_ankle_wrench.force.z(), 0.05 * weight);
+  EXPECT_LT(std::abs(s.left_ankle_wrench.force.x()), 0.02 * weight);
+}
+
+TEST(SimRobot, FtReadingMatchesTheContactWrench) {
+  SimRobot robot(FlatScenario());
+  for (int i = 0; i < 1000; ++i) robot.Step();
+  for (int side = 0; side < 2; ++side) {
+    const Wrench truth = robot.ContactWrench(side);
+    const Wrench& ft = side == 0 ? robot.sensors().left_ankle_wrench : robot.sensors().right_ankle_wrench;
+    EXPECT_NEAR(ft.force.z(), truth.force.z(), 0.01 * truth.force.z()) << side;
+    EXPECT_LT((ft.force - truth.force).norm(), 2.0) << side;
+    EXPECT_LT((ft.torque - truth.torque).norm(), 0.5) << side;
+    // The ZMP under the ankle (SIM-NOTES): px = -(tau_y + d fx) / fz lies inside the sole.
+    const double px = -(ft.torque.y() + kAnkleHeightM * ft.force.x()) / ft.force.z();
+    EXPECT_LT(std::abs(px), 0.5 * kFootLengthM) << side;
+  }
+}
+
+TEST(SimRobot, ImuAtRestReadsGravityAndLevel) {
+  SimRobot robot(FlatScenario());
+  for (int i = 0; i < 500; ++i) robot.Step();
+  const auto& s = robot.sensors();
+  EXPECT_NEAR(s.imu_linear_acceleration.z(), kG, 0.05);
+  EXPECT_LT(s.imu_angular_velocity.norm(), 0.01);
+  EXPECT_LT(s.imu_orientation.angularDistance(Eigen::Quaterniond::Identity()), 0.02);
+  EXPECT_NEAR(s.stamp_s, robot.time() - kPhysicsDt, 1e-12);
+}
+
+TEST(SimRobot, ServoTorqueIsClampedToTheLimits) {
+  SimRobot robot(FlatScenario());
+  JointTargets cmd;
+  cmd.mode = CommandMode::kPosition;
+  cmd.position = StandingPose();
+  cmd.position[3] += 0.5;  // left knee: kp * 0.5 = 5000 N m asked, 200 allowed
+  robot.SetCommand(cmd);
+  robot.Step();
+  EXPECT_DOUBLE_EQ(robot.sensors().joint_effort[3], kTorqueLimit[3]);
+  for (int i = 0; i < kNumJoints; ++i)
+    EXPECT_LE(std::abs(robot.sensors().joint_effort[i]), kTorqueLimit[i]) << i;
+}
+
+TEST(SimRobot, CameraMountLooksForwardDown) {
+  SimRobot robot(FlatScenario());
+  const Eigen::Isometry3d& cam = robot.truth().camera_optical;
+  const Eigen::Vector3d z = cam.linear().col(2);
+  EXPECT_GT(z.x(), 0.6);
+  EXPECT_LT(z.z(), -0.6);
+  EXPECT_NEAR(cam.linear().col(0).y(), -1.0, 1e-9);  // optical x = robot right
+  EXPECT_NEAR(cam.translation().z(), kStandingPelvisHeightM + 0.5, 0.01);
+}
+
+TEST(SimRobot, ForbiddenFloorContactIsAMisstepAndLinksOnTerrainAreReported) {
+  Scenario s = FlatScenario();
+  s.forbidden_ground = true;
+  // The floor is forbidden but a box supports the feet: fine. Without the box the start
+  // fails validation, so build the "standing on forbidden ground" case on an allowed floor
+  // with a forbidden box under the feet.
+  TerrainBoxSpec bad;
+  bad.name = "lava";
+  bad.center = {0, 0, 0.025};
+  bad.size = {1, 1, 0.05};
+  bad.forbidden = true;
+  s.forbidden_ground = false;
+  s.terrain = {bad};
+  SimRobot robot(s);
+  robot.Step();
+  EXPECT_TRUE(robot.contacts().foot_on_forbidden[0]);
+  EXPECT_TRUE(robot.contacts().foot_on_forbidden[1]);
+  EXPECT_FALSE(robot.contacts().foot_on_terrain[0]);
+  // Servos off: the robot collapses and something other than a foot meets the ground.
+  JointTargets damp;
+  damp.mode = CommandMode::kDamp;
+  robot.SetCommand(damp);
+  bool link = false;
+  for (int i = 0; i < 1500 && !link; ++i) {
+    robot.Step();
+    link = robot.contacts().non_foot_on_terrain;
+  }
+  EXPECT_TRUE(link);
+  EXPECT_STRNE(robot.contacts().non_foot_link, "");
+}
+
+// A fixed, non-trivial command sequence: sway the hips and bend the knees.
+JointTargets Sway(int tick) {
+  JointTargets c;
+  c.mode = CommandMode::kPosition;
+  c.position = StandingPose();
+  const double t = tick * kControlPeriod;
+  c.position[1] = c.position[7] = 0.08 * std::sin(2 * M_PI * 0.7 * t);
+  c.position[5] = c.position[11] = -c.position[1];
+  c.position[3] += 0.2 * std::sin(2 * M_PI * 0.5 * t);
+  c.position[9] += 0.2 * std::sin(2 * M_PI * 0.5 * t);
+  c.position[2] -= 0.1 * std::sin(2 * M_PI * 0.5 * t);
+  c.position[8] -= 0.1 * std::sin(2 * M_PI * 0.5 * t);
+  return c;
+}
+
+bool SameSensors(const RobotSensors& a, const RobotSensors& b) {
+  auto same = [](const double* x, const double* y, int n) {
+    return std::memcmp(x, y, sizeof(double) * n) == 0;
+  };
+  return a.stamp_s == b.stamp_s && a.tick == b.tick &&
+         same(a.joint_position.data(), b.joint_position.data(), kNumJoints) &&
+         same(a.joint_velocity.data(), b.joint_velocity.data(), kNumJoints) &&
+         same(a.joint_effort.data(), b.joint_effort.data(), kNumJoints) &&
+         same(a.imu_orientation.coeffs().data(), b.imu_orientation.coeffs().data(), 4) &&
+         same(a.imu_angular_velocity.data(), b.imu_angular_velocity.data(), 3) &&
+         same(a.imu_linear_acceleration.data(), b.imu_linear_acceleration.data(), 3) &&
+         same(a.left_ankle_wrench.force.data(), b.left_ankle_wrench.force.data(), 3) &&
+         same(a.left_ankle_wrench.torque.data(), b.left_ankle_wrench.torque.data(), 3) &&
+         same(a.right_ankle_wrench.force.data(), b.right_ankle_wrench.force.data(), 3) &&
+         same(a.right_ankle_wrench.torque.data(), b.right_ankle_wrench.torque.data(), 3);
+}
+
+TEST(SimRobot, LockStepRunsAreBitIdentical) {
+  Scenario s = testing::ScenarioPath("moving_stone").empty() ? FlatScenario()
+                                                               : LoadScenario(testing::ScenarioPath("moving_stone"));
+  s.events[0].at_gait.reset();
+  s.events[0].at_time_s = 0.5;
+  SimRobot a(s), b(s);
+  bool differs_from_start = false;
+  for (int i = 0; i < 1500; ++i) {
+    a.SetCommand(Sway(i));
+    b.SetCommand(Sway(i));
+    a.Step();
+    b.Step();
+    ASSERT_TRUE(SameSensors(a.sensors(), b.sensors())) << "tick " << i;
+    differs_from_start |= a.sensors().joint_position[3] > StandingPose()[3] + 0.1;
+  }
+  EXPECT_TRUE(differs_from_start);
+  EXPECT_EQ(std::memcmp(a.data()->qpos, b.data()->qpos, sizeof(mjtNum) * a.model()->nq), 0);
+  EXPECT_EQ(std::memcmp(a.data()->qvel, b.data()->qvel, sizeof(mjtNum) * a.model()->nv), 0);
+  // A different command stream gives a different state: the comparison can fail.
+  SimRobot c(s);
+  for (int i = 0; i < 10; ++i) {
+    JointTargets cmd = Sway(i);
+    cmd.position[0] += 0.01;
+    c.SetCommand(cmd);
+    c.Step();
+  }
+  SimRobot d(s);
+  for (int i = 0; i < 10; ++i) {
+    d.SetCommand(Sway(i));
+    d.Step();
+  }
+  EXPECT_FALSE(SameSensors(c.sensors(), d.sensors()));
+}
+
+TEST(SimRobotOptions, ValidateNamesTheField) {
+  SimRobotOptions o;
+  o.physics_steps_per_control = 0;
+  try {
+    SimRobot r(FlatScenario(), o);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("SimRobotOptions.physics_steps_per_control = 0"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace footfall::sim
