@@ -21,7 +21,9 @@ namespace {
 std::string FormatError(const std::string& file, int line, int column, const std::string& key,
                         const std::string& reason) {
   std::ostringstream os;
-  os << (file.empty() ? "<scenario>" : file) << ":" << line << ":" << column << ": ";
+  os << (file.empty() ? "<scenario>" : file) << ":" << line;
+  if (column > 0) os << ":" << column;
+  os << ": ";
   if (!key.empty()) os << "key '" << key << "': ";
   os << reason;
   return os.str();
@@ -298,9 +300,10 @@ void Validate(const Scenario& s, int robot_line) {
       if (!(b.size[k] > 0) || !std::isfinite(b.size[k]))
         throw ScenarioError(f, b.line, 0, key + ".size", "sizes must be > 0 m");
   }
-  // The start: both soles fully on one level surface, nothing reaching into the robot.
+  // The start: nothing reaching into the robot above the lowest surface under its soles,
+  // and both soles fully on that one level surface.
   const auto corners = StartFootCorners(s.robot);
-  const double support = SupportAt(s, corners[0]);
+  double support = std::numeric_limits<double>::infinity();
   for (const auto& c : corners) {
     const double z = SupportAt(s, c);
     if (!std::isfinite(z)) {
@@ -309,12 +312,7 @@ void Validate(const Scenario& s, int robot_line) {
          << ") is over forbidden ground)";
       throw ScenarioError(f, robot_line, 0, "robot.start", os.str());
     }
-    if (std::abs(z - support) > 1e-3) {
-      std::ostringstream os;
-      os << "the feet at the start do not rest on one level surface (sole corner (" << c.x()
-         << ", " << c.y() << ") is at z = " << z << ", another at " << support << ")";
-      throw ScenarioError(f, robot_line, 0, "robot.start", os.str());
-    }
+    support = std::min(support, z);
   }
   const Rect2 robot_box{{s.robot.x, s.robot.y}, {0.15, 0.2}, s.robot.yaw};
   for (std::size_t i = 0; i < s.terrain.size(); ++i) {
@@ -324,6 +322,15 @@ void Validate(const Scenario& s, int robot_line) {
       std::ostringstream os;
       os << "box '" << b.name << "' (line " << b.line << ") interpenetrates the robot at its start "
          << "(top z = " << b.TopZ() << " above the support at " << support << ")";
+      throw ScenarioError(f, robot_line, 0, "robot.start", os.str());
+    }
+  }
+  for (const auto& c : corners) {
+    const double z = SupportAt(s, c);
+    if (std::abs(z - support) > 1e-3) {
+      std::ostringstream os;
+      os << "the feet at the start do not rest on one level surface (sole corner (" << c.x()
+         << ", " << c.y() << ") is at z = " << z << ", another at " << support << ")";
       throw ScenarioError(f, robot_line, 0, "robot.start", os.str());
     }
   }
@@ -354,7 +361,9 @@ int Scenario::FindBox(const std::string& box_name) const {
 }
 
 double Scenario::StartSupportZ() const {
-  return SupportAt(*this, Eigen::Vector2d(robot.x, robot.y + kHipHalfWidthM));
+  double z = std::numeric_limits<double>::infinity();
+  for (const auto& c : StartFootCorners(robot)) z = std::min(z, SupportAt(*this, c));
+  return z;
 }
 
 Scenario ParseScenario(const std::string& yaml_text, const std::string& source) {

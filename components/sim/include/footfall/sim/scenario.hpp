@@ -1,7 +1,7 @@
 // A scenario: the terrain, the robot's start, scripted terrain events and the goal, as the
 // YAML files in launch_configs/scenarios/ describe them (DESIGN.md "Scenario files").
 //
-// Loading rejects, with "FILE:LINE:COLUMN: key 'K': reason": unknown keys, missing
+// Loading rejects, with "FILE:LINE[:COLUMN]: key 'K': reason": unknown keys, missing
 // required keys, wrong types, negative or zero sizes, duplicate names, a start not
 // supported by a box (or by the floor when the floor is allowed), a box interpenetrating
 // the robot at its start, and events naming an unknown stone.
@@ -66,7 +66,8 @@ struct Scenario {
   double StartSupportZ() const;
 };
 
-/// A scenario file's mistake: what() is "FILE:LINE:COLUMN: key 'K': reason".
+/// A scenario file's mistake: what() is "FILE:LINE:COLUMN: key 'K': reason" (":COLUMN"
+/// is left out when unknown; LINE is 0 when the scenario was built in code).
 class ScenarioError : public std::invalid_argument {
  public:
   ScenarioError(const std::string& file, int line, int column, const std::string& key,
