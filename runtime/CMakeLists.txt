@@ -6,7 +6,9 @@ add_library(footfall_runtime SHARED
   src/component_registry.cpp
   src/container.cpp
   src/context.cpp
+  src/dds_inspector.cpp
   src/dds_participant.cpp
+  src/idl_schema.cpp
   src/latency_histogram.cpp
   src/launch_config.cpp
   src/logger.cpp
@@ -18,3 +20,6 @@ target_include_directories(footfall_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/i
 target_link_libraries(footfall_runtime
   PUBLIC footfall_msgs fastrtps fastcdr spdlog::spdlog fmt::fmt Threads::Threads
   PRIVATE yaml-cpp ${CMAKE_DL_LIBS})
+
+add_executable(footfall tools/footfall.cpp)
+target_link_libraries(footfall PRIVATE footfall_runtime CLI11::CLI11)

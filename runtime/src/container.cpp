@@ -31,6 +31,8 @@ Container::Container(Context& context, const ContainerConfig& config,
       components_.push_back(std::move(component));
     } catch (const LaunchConfigError&) {
       throw;
+    } catch (const ParameterError& e) {
+      throw LaunchConfigError(e.what());  // it names the file, line, component and parameter
     } catch (const std::exception& e) {
       throw LaunchConfigError(fmt::format("{}: container '{}', component '{}' ({}): {}", node.where,
                                           config.name, node.name, node.plugin, e.what()));

@@ -1,0 +1,15 @@
+# Components for the runtime tests, loaded by the container like any family.
+add_library(footfall_test_components SHARED fixtures/test_components.cpp)
+target_link_libraries(footfall_test_components PRIVATE footfall_runtime)
+target_include_directories(footfall_test_components PRIVATE fixtures)
+
+set(RT_LIBS footfall_runtime)
+footfall_add_gtest(NAME test_runtime_topics SOURCES test_topics.cpp LIBS ${RT_LIBS})
+footfall_add_gtest(NAME test_runtime_executors SOURCES test_executors.cpp LIBS ${RT_LIBS})
+footfall_add_gtest(NAME test_runtime_launch_config SOURCES test_launch_config.cpp LIBS ${RT_LIBS})
+footfall_add_gtest(NAME test_runtime_idl_schema SOURCES test_idl_schema.cpp LIBS ${RT_LIBS})
+footfall_add_gtest(NAME test_runtime_processes SOURCES test_processes.cpp LIBS ${RT_LIBS} TIMEOUT 180)
+target_include_directories(test_runtime_processes PRIVATE fixtures)
+target_include_directories(test_runtime_idl_schema PRIVATE fixtures)
+add_dependencies(test_runtime_processes footfall footfall_test_components)
+add_dependencies(test_runtime_launch_config footfall_test_components)

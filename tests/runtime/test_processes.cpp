@@ -1,0 +1,188 @@
+// The graph across process and host boundaries: the same components in two processes
+// deliver over DDS with identical content; `footfall topic` inspects another process;
+// two network namespaces joined by a veth pair stand in for the vision and motion hosts.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fmt/format.h>
+#include <mutex>
+#include <thread>
+
+#include "child_process.hpp"
+#include "footfall/runtime/component.hpp"
+#include "plan_fixture.hpp"
+
+namespace fr = footfall::runtime;
+namespace ft = footfall::test;
+using footfall::msg::FootstepPlan;
+
+namespace {
+
+const std::string kFootfall = FOOTFALL_BINARY_DIR "/bin/footfall";
+
+std::string TalkerConfig(int domain, int count, double period, int wait_for, const std::string& transports) {
+  return fmt::format(R"(launch:
+  - dds: {{domain_id: {}, transports: [{}]}}
+  - node_container:
+      name: vision_host
+      composable_node:
+        - pkg: footfall_test_components
+          plugin: footfall::test::PlanTalker
+          name: talker
+          param:
+            - {{name: count, value: {}}}
+            - {{name: period_s, value: {}}}
+            - {{name: wait_for_subscribers, value: {}}}
+)",
+                     domain, transports, count, period, wait_for);
+}
+
+std::string ListenerConfig(int domain, const std::string& out_file, const std::string& transports) {
+  return fmt::format(R"(launch:
+  - dds: {{domain_id: {}, transports: [{}]}}
+  - node_container:
+      name: motion_host
+      composable_node:
+        - pkg: footfall_test_components
+          plugin: footfall::test::PlanListener
+          name: listener
+          param:
+            - {{name: out_file, value: "{}"}}
+)",
+                     domain, transports, out_file);
+}
+
+class Collector : public fr::Component {
+ public:
+  explicit Collector(const fr::ComponentOptions& o) : Component(o) {
+    sub = create_subscription<FootstepPlan>("/test/plans", fr::QosProfile::Reliable(100),
+                                            [this](const std::shared_ptr<const FootstepPlan>& p) {
+                                              std::lock_guard<std::mutex> lock(mutex);
+                                              got.push_back(p);
+                                            });
+  }
+  std::size_t Count() {
+    std::lock_guard<std::mutex> lock(mutex);
+    return got.size();
+  }
+  std::mutex mutex;
+  std::vector<std::shared_ptr<const FootstepPlan>> got;
+  std::shared_ptr<fr::Subscription<FootstepPlan>> sub;
+};
+
+bool WaitFor(const std::function<bool()>& pred, double seconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < end) {
+    if (pred()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return pred();
+}
+
+int Sh(const std::string& cmd) { return std::system((cmd + " >/dev/null 2>&1").c_str()); }
+
+}  // namespace
+
+TEST(Processes, TwoProcessesDeliverOverDdsWithIdenticalContent) {
+  const std::string dir = ft::TempDir("two_proc");
+  ft::WriteFile(dir + "/talker.yaml", TalkerConfig(31, 20, 0.01, 1, "shm, udpv4"));
+  fr::ContextOptions o;
+  o.dds.domain_id = 31;
+  fr::Context ctx(o);
+  fr::ComponentOptions co;
+  co.context = &ctx;
+  co.name = "collector";
+  Collector collector(co);
+  ctx.Start();
+  ft::ChildProcess talker({kFootfall, "run", dir + "/talker.yaml", "--duration", "30"}, dir + "/talker.log");
+  ASSERT_TRUE(WaitFor([&] { return collector.Count() >= 20; }, 30)) << talker.Output();
+  std::lock_guard<std::mutex> lock(collector.mutex);
+  ASSERT_EQ(collector.got.size(), 20u);
+  for (std::uint32_t i = 0; i < 20; ++i)
+    EXPECT_EQ(ft::PlanDigest(*collector.got[i]), ft::PlanDigest(ft::MakePlan(i))) << "sample " << i;
+  ctx.Stop();
+}
+
+TEST(Processes, TopicEchoPrintsASampleFromAnotherProcess) {
+  const std::string dir = ft::TempDir("echo");
+  ft::WriteFile(dir + "/talker.yaml", TalkerConfig(32, 100000, 0.05, 0, "shm, udpv4"));
+  ft::ChildProcess talker({kFootfall, "run", dir + "/talker.yaml", "--duration", "60"}, dir + "/talker.log");
+  ft::ChildProcess echo({kFootfall, "topic", "echo", "/test/plans", "--domain", "32", "--count", "2", "--wait", "20",
+                         "--timeout", "20"},
+                        dir + "/echo.log");
+  ASSERT_TRUE(echo.Wait(45)) << echo.Output();
+  EXPECT_EQ(echo.exit_code(), 0) << echo.Output();
+  const std::string out = echo.Output();
+  EXPECT_NE(out.find("frame_id: 'stance_foot'"), std::string::npos) << out;
+  EXPECT_NE(out.find("request_seq: "), std::string::npos) << out;
+  EXPECT_NE(out.find("steps:\n- side: 1\n"), std::string::npos) << out;
+  EXPECT_NE(out.find("---"), std::string::npos) << out;
+
+  ft::ChildProcess list({kFootfall, "topic", "list", "-t", "--domain", "32", "--wait", "3"}, dir + "/list.log");
+  ASSERT_TRUE(list.Wait(30));
+  EXPECT_NE(list.Output().find("/test/plans [footfall::msg::dds_::FootstepPlan_]"), std::string::npos)
+      << list.Output();
+  ft::ChildProcess info({kFootfall, "topic", "info", "/test/plans", "--domain", "32", "--wait", "3"}, dir + "/info.log");
+  ASSERT_TRUE(info.Wait(30));
+  EXPECT_NE(info.Output().find("Publisher count: 1"), std::string::npos) << info.Output();
+}
+
+TEST(Processes, BadLaunchConfigExitsNonZeroAndStartsNothing) {
+  const std::string dir = ft::TempDir("bad");
+  ft::WriteFile(dir + "/bad.yaml",
+                "launch:\n  - node_container:\n      name: a\n      composable_node:\n"
+                "        - {pkg: footfall_test_components, plugin: footfall::test::PlanTalker, name: t,\n"
+                "           param: [{name: count, value: -3}]}\n");
+  ft::ChildProcess run({kFootfall, "run", dir + "/bad.yaml"}, dir + "/run.log");
+  ASSERT_TRUE(run.Wait(30));
+  EXPECT_EQ(run.exit_code(), 2);
+  const std::string out = run.Output();
+  EXPECT_NE(out.find("bad.yaml:6:41: launch[0].node_container.composable_node[0].param[0].value: component 't'"), std::string::npos) << out;
+  EXPECT_NE(out.find("parameter 'count' = -3 is outside [0, 1000000]"), std::string::npos) << out;
+  EXPECT_NE(out.find("nothing was started"), std::string::npos) << out;
+}
+
+TEST(Processes, TwoHostsInNetworkNamespacesExchangeFootstepPlans) {
+  if (geteuid() != 0) GTEST_SKIP() << "two-host test needs root to create network namespaces; skipped";
+  const std::string tag = std::to_string(getpid() % 100000);
+  const std::string na = "ffa" + tag, nb = "ffb" + tag, va = "ffva" + tag, vb = "ffvb" + tag;
+  if (Sh("ip netns add " + na) != 0) GTEST_SKIP() << "cannot create network namespaces here (ip netns add failed)";
+  struct Cleanup {
+    std::string a, b;
+    ~Cleanup() {
+      Sh("ip netns del " + a);
+      Sh("ip netns del " + b);
+    }
+  } cleanup{na, nb};
+  ASSERT_EQ(Sh("ip netns add " + nb), 0);
+  ASSERT_EQ(Sh("ip link add " + va + " type veth peer name " + vb), 0);
+  ASSERT_EQ(Sh("ip link set " + va + " netns " + na), 0);
+  ASSERT_EQ(Sh("ip link set " + vb + " netns " + nb), 0);
+  ASSERT_EQ(Sh("ip -n " + na + " addr add 10.231.7.1/24 dev " + va), 0);
+  ASSERT_EQ(Sh("ip -n " + nb + " addr add 10.231.7.2/24 dev " + vb), 0);
+  for (const auto& [ns, dev] : {std::pair{na, va}, std::pair{nb, vb}}) {
+    ASSERT_EQ(Sh("ip -n " + ns + " link set lo up"), 0);
+    ASSERT_EQ(Sh("ip -n " + ns + " link set " + dev + " up"), 0);
+    Sh("ip -n " + ns + " route add 224.0.0.0/4 dev " + dev);  // multicast discovery over the veth
+  }
+  const std::string dir = ft::TempDir("two_hosts");
+  const std::string out_file = dir + "/received.txt";
+  // UDP only: the namespaces share /dev/shm, and a real second host would not.
+  ft::WriteFile(dir + "/motion.yaml", ListenerConfig(33, out_file, "udpv4"));
+  ft::WriteFile(dir + "/vision.yaml", TalkerConfig(33, 20, 0.02, 1, "udpv4"));
+  ft::ChildProcess motion({"ip", "netns", "exec", nb, kFootfall, "run", dir + "/motion.yaml", "--duration", "40"},
+                          dir + "/motion.log");
+  ft::ChildProcess vision({"ip", "netns", "exec", na, kFootfall, "run", dir + "/vision.yaml", "--duration", "40"},
+                          dir + "/vision.log");
+  auto lines = [&] {
+    std::vector<std::string> v;
+    std::stringstream ss(ft::ReadFile(out_file));
+    for (std::string l; std::getline(ss, l);) v.push_back(l);
+    return v;
+  };
+  ASSERT_TRUE(WaitFor([&] { return lines().size() >= 20; }, 40))
+      << "received " << lines().size() << "\nvision:\n" << vision.Output() << "\nmotion:\n" << motion.Output();
+  const auto got = lines();
+  for (std::uint32_t i = 0; i < 20; ++i) EXPECT_EQ(got[i], ft::PlanDigest(ft::MakePlan(i))) << "plan " << i;
+}

@@ -1,0 +1,202 @@
+// In-process topics: zero copy (the subscriber gets the publisher's pointer), order,
+// keep-last queues, latching, type checks, and no DDS traffic without remote readers.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <thread>
+
+#include "footfall/runtime/component.hpp"
+
+namespace fr = footfall::runtime;
+using footfall::msg::FootstepPlan;
+using footfall::msg::RobotState;
+
+namespace {
+
+fr::ContextOptions InProcess(int threads = 2) {
+  fr::ContextOptions o;
+  o.enable_dds = false;
+  o.executor_threads = threads;
+  return o;
+}
+
+fr::ComponentOptions Named(fr::Context* c, const std::string& name) {
+  fr::ComponentOptions o;
+  o.context = c;
+  o.name = name;
+  return o;
+}
+
+class Talker : public fr::Component {
+ public:
+  explicit Talker(const fr::ComponentOptions& o) : Component(o) {
+    pub = create_publisher<FootstepPlan>("/plans", fr::QosProfile::Reliable(100));
+  }
+  std::shared_ptr<fr::Publisher<FootstepPlan>> pub;
+};
+
+class Listener : public fr::Component {
+ public:
+  Listener(const fr::ComponentOptions& o, fr::Delivery d, int depth = 100) : Component(o) {
+    sub = create_subscription<FootstepPlan>(
+        "/plans", fr::QosProfile::Reliable(depth),
+        [this](const std::shared_ptr<const FootstepPlan>& p) {
+          std::lock_guard<std::mutex> lock(mutex);
+          got.push_back(p);
+        },
+        {d});
+  }
+  std::vector<std::shared_ptr<const FootstepPlan>> Got() {
+    std::lock_guard<std::mutex> lock(mutex);
+    return got;
+  }
+  std::mutex mutex;
+  std::vector<std::shared_ptr<const FootstepPlan>> got;
+  std::shared_ptr<fr::Subscription<FootstepPlan>> sub;
+};
+
+bool WaitFor(const std::function<bool()>& pred, double seconds = 5.0) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < end) {
+    if (pred()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return pred();
+}
+
+}  // namespace
+
+TEST(Topics, QueuedDeliveryIsZeroCopyAndInOrder) {
+  fr::Context ctx(InProcess());
+  Talker talker(Named(&ctx, "talker"));
+  Listener listener(Named(&ctx, "listener"), fr::Delivery::kQueued);
+  ctx.Start();
+  std::vector<std::shared_ptr<const FootstepPlan>> sent;
+  for (std::uint32_t i = 0; i < 50; ++i) {
+    auto p = std::make_shared<FootstepPlan>();
+    p->request_seq(i);
+    sent.push_back(p);
+    talker.pub->Publish(sent.back());
+  }
+  ASSERT_TRUE(WaitFor([&] { return listener.Got().size() == sent.size(); }));
+  const auto got = listener.Got();
+  for (std::size_t i = 0; i < sent.size(); ++i) {
+    EXPECT_EQ(got[i].get(), sent[i].get()) << "sample " << i << " was copied";
+    EXPECT_EQ(got[i]->request_seq(), i) << "out of order";
+  }
+  ctx.Stop();
+}
+
+TEST(Topics, InlineDeliveryRunsBeforePublishReturns) {
+  fr::Context ctx(InProcess(0));
+  Talker talker(Named(&ctx, "talker"));
+  Listener listener(Named(&ctx, "listener"), fr::Delivery::kInline);
+  auto p = std::make_shared<const FootstepPlan>();
+  talker.pub->Publish(p);
+  ASSERT_EQ(listener.Got().size(), 1u);
+  EXPECT_EQ(listener.Got()[0].get(), p.get());
+}
+
+TEST(Topics, KeepLastQueueDropsOldestAndCountsIt) {
+  fr::Context ctx(InProcess(0));  // manual executor: nothing drains until we say so
+  Talker talker(Named(&ctx, "talker"));
+  Listener listener(Named(&ctx, "listener"), fr::Delivery::kQueued, 3);
+  for (std::uint32_t i = 0; i < 10; ++i) {
+    auto p = std::make_shared<FootstepPlan>();
+    p->request_seq(i);
+    talker.pub->Publish(p);
+  }
+  ctx.executor().RunUntilIdle();
+  const auto got = listener.Got();
+  ASSERT_EQ(got.size(), 3u);
+  EXPECT_EQ(got[0]->request_seq(), 7u);
+  EXPECT_EQ(got[2]->request_seq(), 9u);
+  EXPECT_EQ(listener.sub->dropped(), 7u);
+  EXPECT_EQ(listener.sub->received(), 10u);
+}
+
+TEST(Topics, LatchedTopicReachesLateJoiner) {
+  fr::Context ctx(InProcess(0));
+  fr::Component c(Named(&ctx, "c"));
+  auto pub = c.create_publisher<FootstepPlan>("/latched", fr::QosProfile::Latched());
+  auto p = std::make_shared<FootstepPlan>();
+  p->request_seq(42);
+  pub->Publish(p);
+  std::shared_ptr<const FootstepPlan> got;
+  auto sub = c.create_subscription<FootstepPlan>(
+      "/latched", fr::QosProfile::Latched(), [&](const std::shared_ptr<const FootstepPlan>& m) { got = m; },
+      {fr::Delivery::kInline});
+  ASSERT_TRUE(got);
+  EXPECT_EQ(got.get(), p.get());
+}
+
+TEST(Topics, SameTopicWithAnotherTypeIsRejectedByName) {
+  fr::Context ctx(InProcess(0));
+  fr::Component c(Named(&ctx, "c"));
+  auto pub = c.create_publisher<FootstepPlan>("/x", fr::QosProfile::Reliable());
+  try {
+    c.create_publisher<RobotState>("/x", fr::QosProfile::Reliable());
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("topic '/x' has type footfall::msg::dds_::FootstepPlan_, not "
+                                         "footfall::msg::dds_::RobotState_"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(Topics, RelativeTopicNameIsRejected) {
+  fr::Context ctx(InProcess(0));
+  fr::Component c(Named(&ctx, "c"));
+  EXPECT_THROW(c.create_publisher<FootstepPlan>("plans", fr::QosProfile::Reliable()), std::invalid_argument);
+}
+
+TEST(Topics, RemappingRedirectsATopic) {
+  fr::Context ctx(InProcess(0));
+  fr::ComponentOptions o = Named(&ctx, "talker");
+  o.remappings["/plans"] = "/elsewhere";
+  Talker talker(o);
+  EXPECT_EQ(talker.pub->topic(), "/elsewhere");
+}
+
+TEST(Topics, DestroyedSubscriptionReceivesNothing) {
+  fr::Context ctx(InProcess(0));
+  Talker talker(Named(&ctx, "talker"));
+  auto listener = std::make_unique<Listener>(Named(&ctx, "listener"), fr::Delivery::kInline);
+  listener.reset();
+  talker.pub->Publish(std::make_shared<const FootstepPlan>());  // must not touch the dead listener
+  EXPECT_EQ(talker.pub->local_subscriptions(), 0u);
+}
+
+TEST(Topics, PooledMessagesAreReusedWithoutAllocation) {
+  fr::Context ctx(InProcess(0));
+  fr::Component c(Named(&ctx, "c"));
+  auto pub = c.create_publisher<RobotState>("/robot/state", fr::QosProfile::BestEffort().IntraProcessOnly(), 4);
+  std::shared_ptr<const RobotState> held;
+  auto sub = c.create_subscription<RobotState>(
+      "/robot/state", fr::QosProfile::BestEffort(),
+      [&](const std::shared_ptr<const RobotState>& m) { held = m; }, {fr::Delivery::kInline});
+  std::set<const RobotState*> seen;
+  for (int i = 0; i < 1000; ++i) {
+    auto m = pub->Borrow();
+    m->tick(static_cast<std::uint64_t>(i));
+    seen.insert(m.get());
+    pub->Publish(std::move(m));
+    ASSERT_EQ(held->tick(), static_cast<std::uint64_t>(i));
+  }
+  EXPECT_EQ(pub->pool_grown(), 0u);
+  EXPECT_LE(seen.size(), 4u);
+}
+
+TEST(Topics, WithDdsButNoRemoteReaderNothingIsSerialized) {
+  fr::ContextOptions o;
+  o.executor_threads = 0;
+  o.dds.domain_id = 77;  // a domain no other test uses
+  o.dds.udpv4 = false;   // shared memory only: stays on this host
+  fr::Context ctx(o);
+  Talker talker(Named(&ctx, "talker"));
+  Listener listener(Named(&ctx, "listener"), fr::Delivery::kInline);
+  for (int i = 0; i < 20; ++i) talker.pub->Publish(std::make_shared<const FootstepPlan>());
+  EXPECT_EQ(listener.Got().size(), 20u);  // each exactly once: no echo back from DDS
+  EXPECT_EQ(talker.pub->counters().sent_to_dds, 0u);
+}
