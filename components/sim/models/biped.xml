@@ -10,13 +10,14 @@
 
   <default>
     <joint armature="0.05" damping="0.5" limited="true"/>
-    <!-- Robot geoms: contype 2 / conaffinity 1, terrain: contype 1 / conaffinity 2, so the
+    <!-- Robot geoms: group 1, contype 2 / conaffinity 1; terrain: group 0, contype 1 /
+         conaffinity 2 (so a ray cast with group 0 alone sees only terrain), so the
          robot touches the terrain but neither itself nor terrain touches terrain. -->
-    <geom contype="2" conaffinity="1" condim="3" friction="1 0.005 0.0001"
+    <geom group="1" contype="2" conaffinity="1" condim="3" friction="1 0.005 0.0001"
           solref="0.02 1" solimp="0.9 0.95 0.001"/>
     <motor ctrllimited="true"/>
     <default class="terrain">
-      <geom contype="1" conaffinity="2" condim="3" friction="1 0.005 0.0001"
+      <geom group="0" contype="1" conaffinity="2" condim="3" friction="1 0.005 0.0001"
             solref="0.02 1" solimp="0.9 0.95 0.001" rgba="0.6 0.6 0.55 1"/>
     </default>
   </default>
