@@ -1,0 +1,34 @@
+// Footfall's addition to Algorithm 1 (not in the paper): a sample that just misses the
+// interior of a stone is pulled inside before it is discarded, using the grid's
+// edge-distance layer. Sampling uniformly (the paper) hits the small set of sole centres
+// where a 0.22 x 0.12 m sole fits on a 0.3 m stone rarely; this turns every sample whose
+// centre lands on the stone into a candidate.
+//
+// One iteration: at the sole centre c (on region r, edge distance d), the gradient g of the
+// edge distance (central differences) points away from the nearest edge. The sole reaches
+// h(g) = L/2 |g . x_foot| + W/2 |g . y_foot| toward that edge (the rectangle's support
+// function), so it clears the edge by min_edge_distance when d >= h(g) + min_edge_distance
+// + slack. The centre moves along g by the missing distance. A second iteration handles the
+// second edge at a stone corner.
+#pragma once
+
+#include "footfall/planning/footstep.hpp"
+#include "footfall/planning/planner_options.hpp"
+#include "footfall/terrain/steppable_geometry.hpp"
+
+namespace footfall::planning {
+
+class FootholdAdjustment {
+ public:
+  explicit FootholdAdjustment(const PlannerOptions& options);
+
+  /// Moves `q` (x, y) toward the interior of the region under its centre. Returns false
+  /// (q unchanged) when the centre is on no region, the layer is flat there, or the move
+  /// would exceed max_adjustment.
+  bool PullInside(Footstep* q, const terrain::SteppableGeometry& g) const;
+
+ private:
+  const PlannerOptions& options_;
+};
+
+}  // namespace footfall::planning

@@ -1,0 +1,368 @@
+#include "footfall/planning/footstep_planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+
+#include "footfall/planning/foot_frame.hpp"
+
+namespace footfall::planning {
+namespace {
+
+double NowUs() {
+  return std::chrono::duration<double, std::micro>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+void Format(char* buf, std::size_t size, const char* fmt, ...) {
+  if (size == 0) return;
+  va_list args;
+  va_start(args, fmt);
+  std::vsnprintf(buf, size, fmt, args);
+  va_end(args);
+}
+
+bool Finite(double v) { return std::isfinite(v); }
+
+// Clears what a previous plan left in *out (no allocation: fixed arrays).
+void ResetResult(PlanResult* out) {
+  out->status = PlanStatus::kNoFeasiblePlan;
+  out->num_steps = 0;
+  out->reason[0] = '\0';
+  out->objective = 0.0;
+  out->safety = 0.0;
+  out->samples = 0;
+  out->valid_samples = 0;
+  out->tree_nodes = 0;
+  out->planning_time_us = 0.0;
+  out->time_budget_hit = false;
+  out->revised = false;
+  out->first_invalid = -1;
+  out->kept_steps = 0;
+  out->rejections.fill(0);
+}
+
+}  // namespace
+
+const char* ToString(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::kOk: return "ok";
+    case PlanStatus::kNoFeasiblePlan: return "no feasible plan";
+    case PlanStatus::kRejected: return "rejected";
+  }
+  return "unknown";
+}
+
+namespace {
+const PlannerOptions& Validated(const PlannerOptions& o) {
+  ValidateOptions(o);
+  return o;
+}
+}  // namespace
+
+FootstepPlanner::FootstepPlanner(const PlannerOptions& options)
+    : options_(Validated(options)),
+      points_(options_.foot, options_.test_points),
+      region_(options_.limits, options_.forward_sampling_bias),
+      validity_(options_, points_),
+      adjustment_(options_),
+      safety_(options_.safety, points_),
+      tree_(options_.max_nodes, kMaxPlanSteps,
+            options_.depth_balanced_selection ? FootstepTree::Selection::kUniformDepth
+                                              : FootstepTree::Selection::kUniformNode),
+      rng_(options_.seed) {
+  candidates_.reserve(static_cast<std::size_t>(options_.max_nodes));
+}
+
+bool FootstepPlanner::ValidateRequest(const PlanRequest& r, const terrain::SteppableGeometry& map,
+                                      char* reason, std::size_t n) const {
+  const Footstep& s = r.stance;
+  if (!Finite(s.x) || !Finite(s.y) || !Finite(s.z) || !Finite(s.yaw)) {
+    Format(reason, n, "request.stance pose is not finite (x %g, y %g, z %g, yaw %g)", s.x, s.y,
+           s.z, s.yaw);
+    return false;
+  }
+  if (s.side != Side::kLeft && s.side != Side::kRight) {
+    Format(reason, n, "request.stance.side = %d is neither left (0) nor right (1)",
+           static_cast<int>(s.side));
+    return false;
+  }
+  if (!Finite(r.command_vx) || !Finite(r.command_vy)) {
+    Format(reason, n, "request.command is not finite (vx %g, vy %g)", r.command_vx, r.command_vy);
+    return false;
+  }
+  if (!Finite(r.time_s)) {
+    Format(reason, n, "request.time_s = %g is not finite", r.time_s);
+    return false;
+  }
+  if (!Finite(r.desired_step_advance) || r.desired_step_advance < 0) {
+    Format(reason, n, "request.desired_step_advance = %g must be >= 0 (0 = default)",
+           r.desired_step_advance);
+    return false;
+  }
+  if (r.max_steps != 0 && (r.max_steps < options_.min_steps || r.max_steps > kMaxPlanSteps)) {
+    Format(reason, n, "request.max_steps = %d must be 0 (default %d) or in [%d, %d]", r.max_steps,
+           options_.max_steps, options_.min_steps, kMaxPlanSteps);
+    return false;
+  }
+  const terrain::TerrainGrid& g = map.grid;
+  if (g.empty()) {
+    Format(reason, n, "terrain map has no grid cells (width %d, height %d)", g.width, g.height);
+    return false;
+  }
+  const std::size_t cells = static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height);
+  if (!Finite(g.resolution) || g.resolution <= 0 || !Finite(g.origin_x) || !Finite(g.origin_y) ||
+      g.region.size() != cells || g.surface_z.size() != cells || g.edge_distance.size() != cells) {
+    Format(reason, n,
+           "terrain map grid is inconsistent (resolution %g, %d x %d cells, layers %zu/%zu/%zu)",
+           g.resolution, g.width, g.height, g.region.size(), g.surface_z.size(),
+           g.edge_distance.size());
+    return false;
+  }
+  if (!Finite(map.stamp_s)) {
+    Format(reason, n, "terrain map stamp %g is not finite", map.stamp_s);
+    return false;
+  }
+  const double age = r.time_s - map.stamp_s;
+  if (age > options_.max_map_age_s) {
+    Format(reason, n, "terrain map is %.3f s old (stamp %.3f s, request %.3f s), limit %.3f s", age,
+           map.stamp_s, r.time_s, options_.max_map_age_s);
+    return false;
+  }
+  if (-age > options_.max_map_future_s) {
+    Format(reason, n, "terrain map stamp %.3f s is %.3f s after the request (%.3f s), limit %.3f s",
+           map.stamp_s, -age, r.time_s, options_.max_map_future_s);
+    return false;
+  }
+  const double x1 = g.origin_x + g.width * g.resolution, y1 = g.origin_y + g.height * g.resolution;
+  const double ox = std::max({g.origin_x - s.x, 0.0, s.x - x1});
+  const double oy = std::max({g.origin_y - s.y, 0.0, s.y - y1});
+  const double off = std::hypot(ox, oy);
+  if (off > options_.max_stance_distance_from_grid) {
+    Format(reason, n,
+           "request.stance (%.3f, %.3f) is %.3f m outside the map grid [%.3f, %.3f] x [%.3f, %.3f],"
+           " limit %.3f m",
+           s.x, s.y, off, g.origin_x, x1, g.origin_y, y1, options_.max_stance_distance_from_grid);
+    return false;
+  }
+  return true;
+}
+
+FootstepPlanner::Direction FootstepPlanner::CommandDirection(const PlanRequest& r) const {
+  Direction d;
+  const double v = std::hypot(r.command_vx, r.command_vy);
+  if (v > 1e-6) {
+    d.fx = r.command_vx / v;
+    d.fy = r.command_vy / v;
+    d.heading = std::atan2(d.fy, d.fx);
+  } else {
+    d.heading = r.stance.yaw;  // no command: keep the feet's heading, no forward bias
+  }
+  d.advance = r.desired_step_advance > 0 ? r.desired_step_advance
+                                         : options_.objective.desired_step_advance;
+  return d;
+}
+
+double FootstepPlanner::Objective(const FootstepTree::Node& n) const {
+  // J = f_safety (Eq. 2) + forward bias - yaw cost (see ForwardTerm).
+  const ObjectiveOptions& o = options_.objective;
+  return n.safety_sum + o.forward_weight * n.forward_sum - o.yaw_weight * n.yaw_cost_sum;
+}
+
+double FootstepPlanner::ForwardTerm(const Footstep& support, const Footstep& step,
+                                    const Direction& d) const {
+  // The forward bias per step: the advance of the new foot over its support foot along the
+  // commanded direction, in units of the desired advance and saturated at 1, so a step
+  // longer than asked earns nothing and a short (shuffling) step loses.
+  if (d.fx == 0.0 && d.fy == 0.0) return 0.0;
+  const double a = (step.x - support.x) * d.fx + (step.y - support.y) * d.fy;
+  return std::min(a / d.advance, 1.0);
+}
+
+int FootstepPlanner::GrowAndSelect(const Footstep& root, int steps_wanted, const Direction& dir,
+                                   std::uint64_t seed, const terrain::SteppableGeometry& map,
+                                   PlanResult* out) {
+  tree_.Reset(root, steps_wanted);  // Algorithm 1, line 1
+  rng_.Seed(seed);
+  adjusted_ = 0;
+  const double t0 = NowUs();
+  int samples = 0, valid = 0;
+  // Algorithm 1, line 2: the termination condition (sample budget, tree capacity, time).
+  for (; samples < options_.max_samples && !tree_.full(); ++samples) {
+    if ((samples & 15) == 15 && NowUs() - t0 > options_.time_budget_us) {
+      out->time_budget_hit = true;
+      break;
+    }
+    const int sup = tree_.RandomSupportFootstep(rng_);                          // line 3
+    const Footstep& q_sup = tree_.node(sup).step;
+    Footstep q_rand = region_.RandomFootstep(q_sup, dir.fx, dir.fy, rng_);     // line 4
+    Validity v = validity_.Test(&q_rand, q_sup, map);                           // line 5
+    if (v != Validity::kValid && v != Validity::kSolesOverlap && options_.adjust_iterations > 0 &&
+        adjustment_.PullInside(&q_rand, map) && region_.Contains(q_sup, q_rand)) {
+      v = validity_.Test(&q_rand, q_sup, map);  // Footfall: the pulled-in sample, once
+      if (v == Validity::kValid) ++adjusted_;
+    }
+    if (v != Validity::kValid) {
+      ++out->rejections[static_cast<std::size_t>(v)];
+      continue;
+    }
+    q_rand.safety = safety_.Score(q_rand, map);  // Eq. 2, this foot's term
+    const double yaw_cost = std::abs(WrapAngle(q_rand.yaw - dir.heading));
+    const double forward = ForwardTerm(q_sup, q_rand, dir);
+    const int id = tree_.Insert(sup, q_rand, yaw_cost, forward);                // lines 6-7
+    tree_.node(id).objective = Objective(tree_.node(id));
+    ++valid;
+  }
+  out->samples += samples;
+  out->valid_samples += valid;
+  out->tree_nodes = tree_.size();
+  tree_.FootstepPathCandidates(&candidates_);                                   // line 10
+  const int best = tree_.BestFootstepPath(candidates_);                         // line 11
+  const int added = tree_.ExtractPath(best, &out->steps[static_cast<std::size_t>(out->num_steps)],
+                                      kMaxPlanSteps - out->num_steps);
+  out->num_steps += added;
+  out->objective = tree_.node(best).objective;
+  return added;
+}
+
+namespace {
+
+// "most rejections: <reason> (<count>)", for a no-feasible-plan message.
+Validity MostRejections(const PlanResult& r) {
+  int best = 1;
+  for (int i = 2; i < static_cast<int>(Validity::kCount); ++i) {
+    if (r.rejections[static_cast<std::size_t>(i)] > r.rejections[static_cast<std::size_t>(best)]) best = i;
+  }
+  return static_cast<Validity>(best);
+}
+
+void FinishSteps(PlanResult* out) {
+  out->safety = 0.0;
+  for (int i = 0; i < out->num_steps; ++i) out->safety += out->steps[static_cast<std::size_t>(i)].safety;
+}
+
+}  // namespace
+
+PlanStatus FootstepPlanner::Plan(const PlanRequest& request, const terrain::SteppableGeometry& map,
+                                 PlanResult* out) {
+  const double t0 = NowUs();
+  ResetResult(out);
+  if (!ValidateRequest(request, map, out->reason.data(), out->reason.size())) {
+    out->status = PlanStatus::kRejected;
+    out->planning_time_us = NowUs() - t0;
+    return out->status;
+  }
+  const int wanted = request.max_steps > 0 ? request.max_steps : options_.max_steps;
+  const std::uint64_t seed = request.seed != 0 ? request.seed : options_.seed;
+  const Direction dir = CommandDirection(request);
+  GrowAndSelect(request.stance, wanted, dir, seed, map, out);
+  if (out->num_steps < options_.min_steps) {
+    const Validity most = MostRejections(*out);
+    Format(out->reason.data(), out->reason.size(),
+           "no feasible plan: the best footstep path has %d step(s), at least %d needed "
+           "(%d samples, %d valid%s; most rejected: %s, %d)",
+           out->num_steps, options_.min_steps, out->samples, out->valid_samples,
+           map.empty ? ", map has nothing steppable" : "", ToString(most),
+           out->rejections[static_cast<std::size_t>(most)]);
+    out->num_steps = 0;
+    out->status = PlanStatus::kNoFeasiblePlan;
+  } else {
+    out->status = PlanStatus::kOk;
+    FinishSteps(out);
+  }
+  out->planning_time_us = NowUs() - t0;
+  return out->status;
+}
+
+PlanCheck FootstepPlanner::CheckPlan(const Footstep& stance, const Footstep* steps, int n,
+                                     const terrain::SteppableGeometry& map) const {
+  PlanCheck c;
+  const Footstep* prev = &stance;
+  for (int i = 0; i < n; ++i) {
+    Footstep q = steps[i];
+    Validity v = Validity::kValid;
+    if (!region_.Contains(*prev, q)) {
+      v = Validity::kOutOfReach;
+    } else {
+      v = validity_.Test(&q, *prev, map);
+      if (v == Validity::kValid && std::abs(q.z - steps[i].z) > options_.replan_height_tolerance) {
+        v = Validity::kSurfaceMoved;
+      }
+    }
+    if (v != Validity::kValid) {
+      c.valid = false;
+      c.first_invalid = i;
+      c.why = v;
+      return c;
+    }
+    prev = &steps[i];
+  }
+  return c;
+}
+
+PlanStatus FootstepPlanner::Replan(const PlanRequest& request, const Footstep* previous, int n,
+                                   const terrain::SteppableGeometry& map, PlanResult* out) {
+  const double t0 = NowUs();
+  ResetResult(out);
+  if (!ValidateRequest(request, map, out->reason.data(), out->reason.size())) {
+    out->status = PlanStatus::kRejected;
+    out->planning_time_us = NowUs() - t0;
+    return out->status;
+  }
+  const int wanted = request.max_steps > 0 ? request.max_steps : options_.max_steps;
+  n = std::clamp(n, 0, kMaxPlanSteps);
+  const PlanCheck check = CheckPlan(request.stance, previous, n, map);
+  // The steps that still stand, re-scored on the new map (their region ids are per map).
+  int kept = check.valid ? n : check.first_invalid;
+  kept = std::min(kept, wanted);
+  const Footstep* prev = &request.stance;
+  for (int i = 0; i < kept; ++i) {
+    Footstep q = previous[i];
+    validity_.Test(&q, *prev, map);
+    q.z = previous[i].z;
+    q.safety = safety_.Score(q, map);
+    out->steps[static_cast<std::size_t>(i)] = q;
+    prev = &previous[i];
+  }
+  out->num_steps = kept;
+  out->kept_steps = kept;
+  if (check.valid && kept == n && kept >= options_.min_steps) {
+    out->status = PlanStatus::kOk;
+    FinishSteps(out);
+    out->planning_time_us = NowUs() - t0;
+    return out->status;
+  }
+  out->revised = true;
+  out->first_invalid = check.valid ? n : check.first_invalid;
+  const std::uint64_t seed = request.seed != 0 ? request.seed : options_.seed;
+  const Direction dir = CommandDirection(request);
+  if (kept > 0 && kept < wanted) {
+    GrowAndSelect(out->steps[static_cast<std::size_t>(kept - 1)], wanted - kept, dir, seed, map, out);
+  }
+  if (out->num_steps < std::max(options_.min_steps, std::min(wanted, kept + 1))) {
+    // Keeping the valid steps did not lead anywhere: replan everything from the stance foot.
+    out->num_steps = 0;
+    out->kept_steps = 0;
+    GrowAndSelect(request.stance, wanted, dir, seed, map, out);
+  }
+  if (out->num_steps < options_.min_steps) {
+    const Validity most = MostRejections(*out);
+    Format(out->reason.data(), out->reason.size(),
+           "no feasible plan on the new map: step %d of the previous plan is invalid (%s) and "
+           "the best new path has %d step(s), at least %d needed (%d samples; most rejected: %s)",
+           out->first_invalid, ToString(check.why), out->num_steps, options_.min_steps,
+           out->samples, ToString(most));
+    out->num_steps = 0;
+    out->status = PlanStatus::kNoFeasiblePlan;
+  } else {
+    out->status = PlanStatus::kOk;
+    FinishSteps(out);
+  }
+  out->planning_time_us = NowUs() - t0;
+  return out->status;
+}
+
+}  // namespace footfall::planning

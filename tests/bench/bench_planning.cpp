@@ -1,0 +1,153 @@
+// bench_planning: the footstep planner (paper Sec. V, Algorithm 1) on seeded maps.
+//
+// For each map: plan 4 steps with the default budgets, timed; a map counts as feasible
+// when the planner or a reference (the same planner with 100x the sample budget and no
+// time limit) finds a 4-step plan. Every returned step is checked against the ground-truth
+// boxes. Two configurations run on the same maps: Footfall's defaults, and the paper's
+// (indicator safety score of Eq. 2, uniform sampling), so the improvements are measured.
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "bench_report.hpp"
+#include "footfall/planning/footstep_planner.hpp"
+#include "stepping_stone_maps.hpp"
+
+using footfall::bench::BenchReport;
+using footfall::bench::NowUs;
+namespace fp = footfall::planning;
+namespace ft = footfall::planning::testing;
+
+namespace {
+
+struct Outcome {
+  std::vector<double> time_us;
+  std::vector<double> samples;
+  std::vector<double> edge_m;  // ground-truth edge distance at each chosen sole centre
+  int maps = 0, feasible = 0, solved = 0, solved_ok_any = 0, wrong = 0, time_hits = 0;
+};
+
+fp::PlannerOptions Reference(fp::PlannerOptions o) {
+  o.max_samples *= 100;
+  o.max_nodes = o.max_samples + 1;
+  o.time_budget_us = 1e12;
+  return o;
+}
+
+bool StepsOnGroundTruth(const ft::TestScene& s, const fp::PlanResult& r, const fp::PlannerOptions& o,
+                        int box_restrict) {
+  for (int i = 0; i < r.num_steps; ++i) {
+    const fp::Footstep& q = r.steps[static_cast<std::size_t>(i)];
+    if (q.region < 0 || q.region >= static_cast<int>(s.boxes.size())) return false;
+    if (box_restrict >= 0 && q.region != box_restrict) return false;
+    if (!ft::SoleInsideBox(q, s.boxes[static_cast<std::size_t>(q.region)], o.foot.length, o.foot.width)) return false;
+  }
+  return true;
+}
+
+void Run(const std::vector<ft::TestScene>& scenes, bool narrow, const fp::PlannerOptions& opts,
+         Outcome* out) {
+  fp::FootstepPlanner planner(opts);
+  fp::FootstepPlanner reference(Reference(opts));
+  fp::PlanResult r, rr;
+  for (const ft::TestScene& s : scenes) {
+    fp::PlanRequest req;
+    req.stance = s.stance;
+    req.time_s = s.map.stamp_s;
+    if (narrow) {
+      req.command_vx = std::cos(s.boxes[0].yaw);
+      req.command_vy = std::sin(s.boxes[0].yaw);
+    }
+    const double t0 = NowUs();
+    const fp::PlanStatus st = planner.Plan(req, s.map, &r);
+    const double dt = NowUs() - t0;
+    ++out->maps;
+    out->time_us.push_back(dt);
+    out->samples.push_back(r.samples);
+    out->time_hits += r.time_budget_hit ? 1 : 0;
+    const bool full = st == fp::PlanStatus::kOk && r.num_steps == opts.max_steps;
+    if (st == fp::PlanStatus::kOk) {
+      ++out->solved_ok_any;
+      if (!StepsOnGroundTruth(s, r, opts, narrow ? 0 : -1)) ++out->wrong;
+      for (int i = 0; i < r.num_steps; ++i) {
+        out->edge_m.push_back(s.map.grid.At(r.steps[i].x, r.steps[i].y).edge_distance);
+      }
+    }
+    bool feasible = full;
+    if (!full) {
+      feasible = reference.Plan(req, s.map, &rr) == fp::PlanStatus::kOk &&
+                 rr.num_steps == opts.max_steps;
+    }
+    out->feasible += feasible ? 1 : 0;
+    out->solved += full ? 1 : 0;
+  }
+}
+
+double Mean(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const auto args = footfall::bench::ParseBenchArgs(
+      argc, argv, "Footstep planner: time, success and step safety on seeded maps");
+  const int n_stones = args.quick ? 50 : 1000;
+  const int n_narrow = args.quick ? 20 : 200;
+  std::vector<ft::TestScene> stones, beams;
+  for (int i = 0; i < n_stones; ++i) stones.push_back(ft::MakeSteppingStones(1000 + i));
+  for (int i = 0; i < n_narrow; ++i) beams.push_back(ft::MakeNarrowPath(5000 + i));
+
+  fp::PlannerOptions footfall_opts;  // the defaults
+  fp::PlannerOptions paper_opts;
+  paper_opts.safety.mode = fp::SafetyMode::kIndicator;
+  paper_opts.forward_sampling_bias = 0.0;
+
+  { Outcome warm; std::vector<ft::TestScene> w(stones.begin(), stones.begin() + 5); Run(w, false, footfall_opts, &warm); }
+
+  BenchReport report("bench_planning: footstep planner core (paper Sec. V, Alg. 1), one core");
+  char budget[200];
+  std::snprintf(budget, sizeof(budget), "4 steps, budgets %d samples / %.0f us, %d nodes",
+                footfall_opts.max_samples, footfall_opts.time_budget_us, footfall_opts.max_nodes);
+  struct Config {
+    const char* name;
+    fp::PlannerOptions opts;
+  };
+  const Config configs[] = {{"footfall", footfall_opts}, {"paper", paper_opts}};
+  for (const Config& c : configs) {
+    for (int kind = 0; kind < 2; ++kind) {
+      const bool narrow = kind == 1;
+      Outcome o;
+      Run(narrow ? beams : stones, narrow, c.opts, &o);
+      const std::string map_name = narrow ? "narrow" : "stones";
+      const std::string prefix = std::string(c.name) + "." + map_name + ".";
+      const std::string setting =
+          std::string(budget) + (narrow ? ", 0.3 m beam 3 m, 5 mm grid" : ", 7-10 stones, 1 cm grid") +
+          ", " + std::to_string(o.maps) + " maps";
+      report.Add(prefix + "plan_time", o.time_us, "us", setting);
+      report.Add(prefix + "samples", o.samples, "samples", setting);
+      report.AddValue(prefix + "feasible_solved", o.feasible ? 100.0 * o.solved / o.feasible : 0.0,
+                      "%", static_cast<std::size_t>(o.feasible),
+                      "4-step plan found / maps a 100x-budget reference solves (" +
+                          std::to_string(o.solved) + "/" + std::to_string(o.feasible) + ")");
+      report.AddValue(prefix + "feasible_maps", 100.0 * o.feasible / o.maps, "%",
+                      static_cast<std::size_t>(o.maps), "maps with a 4-step plan");
+      report.AddValue(prefix + "ok_any_length", 100.0 * o.solved_ok_any / o.maps, "%",
+                      static_cast<std::size_t>(o.maps), "status OK (2..4 steps)");
+      report.AddValue(prefix + "steps_off_ground_truth", o.wrong, "plans",
+                      static_cast<std::size_t>(o.solved_ok_any), "sole corner outside its box (must be 0)");
+      report.AddValue(prefix + "time_budget_hit", o.time_hits, "plans", static_cast<std::size_t>(o.maps));
+      report.Add(prefix + "edge_distance", o.edge_m, "m",
+                 "ground-truth distance from each chosen sole centre to its stone's edge");
+      std::printf("%s %s: mean edge distance %.4f m, solved %d/%d feasible\n", c.name,
+                  map_name.c_str(), Mean(o.edge_m), o.solved, o.feasible);
+    }
+  }
+  report.AddRatio("footfall/paper time, stones", "footfall.stones.plan_time", "paper.stones.plan_time");
+  report.AddRatio("footfall/paper edge distance, stones", "footfall.stones.edge_distance",
+                  "paper.stones.edge_distance");
+  return report.Finish(args);
+}

@@ -1,0 +1,167 @@
+// FootstepPlanner::CheckPlan and Replan: on-the-fly replanning (paper Sec. VI-B) when a new
+// map moves the stone under the landing step.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "footfall/planning/footstep_planner.hpp"
+#include "stepping_stone_maps.hpp"
+
+namespace footfall::planning {
+namespace {
+
+using testing::TestScene;
+
+PlannerOptions TestOptions() {
+  PlannerOptions o;
+  o.time_budget_us = 1e9;
+  o.max_samples = 3000;
+  return o;
+}
+
+PlanRequest RequestFor(const TestScene& s) {
+  PlanRequest r;
+  r.stance = s.stance;
+  r.time_s = s.map.stamp_s;
+  return r;
+}
+
+// The scene with box `i` moved by (dx, dy), re-rasterized.
+TestScene Moved(TestScene s, int i, double dx, double dy) {
+  s.boxes[static_cast<std::size_t>(i)].center += Eigen::Vector3d(dx, dy, 0.0);
+  testing::Rasterize(&s);
+  return s;
+}
+
+TEST(Replanning, AnUnchangedMapKeepsThePlan) {
+  FootstepPlanner planner(TestOptions());
+  const TestScene s = testing::MakeSteppingStones(2);
+  PlanResult first, again;
+  ASSERT_EQ(planner.Plan(RequestFor(s), s.map, &first), PlanStatus::kOk) << first.Reason();
+  EXPECT_TRUE(planner.CheckPlan(s.stance, first.steps.data(), first.num_steps, s.map).valid);
+  ASSERT_EQ(planner.Replan(RequestFor(s), first.steps.data(), first.num_steps, s.map, &again),
+            PlanStatus::kOk);
+  EXPECT_FALSE(again.revised);
+  ASSERT_EQ(again.num_steps, first.num_steps);
+  for (int i = 0; i < first.num_steps; ++i) {
+    EXPECT_EQ(again.steps[i].x, first.steps[i].x);
+    EXPECT_EQ(again.steps[i].y, first.steps[i].y);
+  }
+}
+
+TEST(Replanning, AMovedStoneInvalidatesTheLandingStepAndYieldsARevisedOne) {
+  FootstepPlanner planner(TestOptions());
+  int tested = 0, revised_ok = 0;
+  for (std::uint64_t seed = 1; seed <= 20 && tested < 8; ++seed) {
+    const TestScene s = testing::MakeSteppingStones(seed);
+    PlanResult plan;
+    if (planner.Plan(RequestFor(s), s.map, &plan) != PlanStatus::kOk) continue;
+    const int stone = plan.steps[0].region;
+    // The paper pulls the stone about 8 cm with a rope; here forward, away from the robot.
+    const TestScene moved = Moved(s, stone, 0.08, 0.0);
+    const PlanCheck check = planner.CheckPlan(s.stance, plan.steps.data(), plan.num_steps, moved.map);
+    if (check.valid) continue;  // the sole still fits on the moved stone: nothing to revise
+    ++tested;
+    EXPECT_EQ(check.first_invalid, 0) << "seed " << seed;
+    PlanResult revised;
+    if (planner.Replan(RequestFor(moved), plan.steps.data(), plan.num_steps, moved.map,
+                       &revised) != PlanStatus::kOk) {
+      // Only acceptable when the moved stone leaves no way on at all: a 30x budget agrees.
+      PlannerOptions big = TestOptions();
+      big.max_samples *= 30;
+      big.max_nodes = big.max_samples + 1;
+      FootstepPlanner reference(big);
+      PlanResult r;
+      EXPECT_NE(reference.Plan(RequestFor(moved), moved.map, &r), PlanStatus::kOk)
+          << "seed " << seed << ": " << revised.Reason();
+      continue;
+    }
+    ++revised_ok;
+    EXPECT_TRUE(revised.revised);
+    EXPECT_EQ(revised.kept_steps, 0);
+    EXPECT_EQ(revised.first_invalid, 0);
+    // A new landing step, valid on the new map, starting again from the same stance foot.
+    EXPECT_TRUE(planner.CheckPlan(s.stance, revised.steps.data(), revised.num_steps, moved.map).valid);
+    EXPECT_EQ(revised.steps[0].side, plan.steps[0].side);
+    EXPECT_GT(std::hypot(revised.steps[0].x - plan.steps[0].x, revised.steps[0].y - plan.steps[0].y), 0.01);
+    const terrain::TerrainBox& b = moved.boxes[static_cast<std::size_t>(revised.steps[0].region)];
+    EXPECT_TRUE(testing::SoleInsideBox(revised.steps[0], b, 0.22, 0.12));
+  }
+  EXPECT_GE(tested, 5);
+  EXPECT_GE(revised_ok, 4);
+}
+
+TEST(Replanning, ALaterInvalidStepKeepsTheLandingStep) {
+  FootstepPlanner planner(TestOptions());
+  int tested = 0, kept = 0;
+  for (std::uint64_t seed = 1; seed <= 30 && tested < 5; ++seed) {
+    const TestScene s = testing::MakeSteppingStones(seed);
+    PlanResult plan;
+    if (planner.Plan(RequestFor(s), s.map, &plan) != PlanStatus::kOk || plan.num_steps < 4) continue;
+    if (plan.steps[2].region == plan.steps[0].region || plan.steps[2].region == plan.steps[1].region) continue;
+    const TestScene moved = Moved(s, plan.steps[2].region, 0.10, 0.05);
+    const PlanCheck check = planner.CheckPlan(s.stance, plan.steps.data(), plan.num_steps, moved.map);
+    if (check.valid || check.first_invalid != 2) continue;
+    PlanResult revised;
+    if (planner.Replan(RequestFor(moved), plan.steps.data(), plan.num_steps, moved.map, &revised) !=
+        PlanStatus::kOk) {
+      continue;  // no way on from the kept steps nor from the stance: nothing to compare
+    }
+    ++tested;
+    EXPECT_TRUE(revised.revised);
+    EXPECT_EQ(revised.first_invalid, 2);
+    EXPECT_TRUE(planner.CheckPlan(s.stance, revised.steps.data(), revised.num_steps, moved.map).valid);
+    if (revised.kept_steps > 0) {
+      EXPECT_EQ(revised.kept_steps, 2);  // the steps before the invalid one, whole
+      EXPECT_EQ(revised.steps[0].x, plan.steps[0].x);
+      EXPECT_EQ(revised.steps[1].x, plan.steps[1].x);
+      EXPECT_NE(revised.steps[2].x, plan.steps[2].x);
+      ++kept;
+    }
+  }
+  EXPECT_GE(tested, 2);
+  EXPECT_GE(kept, 1);
+}
+
+TEST(Replanning, CheckPlanNamesWhatBroke) {
+  FootstepPlanner planner(TestOptions());
+  const TestScene s = testing::MakeSteppingStones(2);
+  PlanResult plan;
+  ASSERT_EQ(planner.Plan(RequestFor(s), s.map, &plan), PlanStatus::kOk);
+  // Raise the landing stone by 5 cm: the sole fits, but the surface moved.
+  TestScene raised = s;
+  auto& b = raised.boxes[static_cast<std::size_t>(plan.steps[0].region)];
+  b.center.z() += 0.025;
+  b.size.z() += 0.05;
+  testing::Rasterize(&raised);
+  PlanCheck c = planner.CheckPlan(s.stance, plan.steps.data(), plan.num_steps, raised.map);
+  EXPECT_FALSE(c.valid);
+  EXPECT_EQ(c.first_invalid, 0);
+  EXPECT_EQ(c.why, Validity::kSurfaceMoved);
+  // A step out of reach of the one before it.
+  Footstep steps[kMaxPlanSteps];
+  std::copy(plan.steps.begin(), plan.steps.end(), steps);
+  steps[1].x += 1.0;
+  c = planner.CheckPlan(s.stance, steps, plan.num_steps, s.map);
+  EXPECT_EQ(c.first_invalid, 1);
+  EXPECT_EQ(c.why, Validity::kOutOfReach);
+}
+
+TEST(Replanning, NoWayOnIsAnExplicitFailure) {
+  FootstepPlanner planner(TestOptions());
+  const TestScene s = testing::MakeSteppingStones(2);
+  PlanResult plan, revised;
+  ASSERT_EQ(planner.Plan(RequestFor(s), s.map, &plan), PlanStatus::kOk);
+  TestScene gone = s;
+  gone.boxes.resize(1);  // only the stance stone is left
+  testing::Rasterize(&gone);
+  EXPECT_EQ(planner.Replan(RequestFor(gone), plan.steps.data(), plan.num_steps, gone.map, &revised),
+            PlanStatus::kNoFeasiblePlan);
+  EXPECT_EQ(revised.num_steps, 0);
+  EXPECT_TRUE(revised.revised);
+  EXPECT_NE(std::string(revised.Reason()).find("no feasible plan on the new map"), std::string::npos)
+      << revised.Reason();
+}
+
+}  // namespace
+}  // namespace footfall::planning
