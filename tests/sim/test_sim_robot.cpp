@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "footfall/sim/depth_camera.hpp"
 #include "sim_test_util.hpp"
 
 namespace footfall::sim {
@@ -223,6 +224,49 @@ TEST(SimRobotOptions, ValidateNamesTheField) {
               std::string::npos)
         << e.what();
   }
+}
+
+}  // namespace
+}  // namespace footfall::sim
+
+namespace footfall::sim {
+namespace {
+
+// The camera's points, moved back into the world with the pose the robot reports, lie on
+// the terrain it reports (stepping_stones.yaml, seen from the head).
+TEST(SimRobot, HeadCameraPointsLieOnTheReportedTerrain) {
+  SimRobot robot(LoadScenario(testing::ScenarioPath("stepping_stones")));
+  for (int i = 0; i < 50; ++i) robot.Step();
+  DepthCamera cam(DepthCameraModel{});
+  std::vector<float> depth;
+  cam.Render(robot.boxes(), robot.truth().camera_optical, &depth);
+  const auto& boxes = robot.boxes();
+  std::vector<int> hits(boxes.size(), 0);
+  int valid = 0;
+  double worst = 0;
+  for (int v = 0; v < 512; v += 3)
+    for (int u = 0; u < 512; u += 3) {
+      const float z = depth[v * 512 + u];
+      if (std::isnan(z)) continue;
+      ++valid;
+      const Eigen::Vector3d p = robot.truth().camera_optical * cam.Unproject(u, v, z);
+      // Distance to the nearest box surface, and which box.
+      double best = 1e9;
+      int which = -1;
+      for (std::size_t b = 0; b < boxes.size(); ++b) {
+        const Eigen::Vector3d q = boxes[b].pose.inverse() * p;
+        const Eigen::Vector3d d = q.cwiseAbs() - 0.5 * boxes[b].size;
+        const double dist = std::abs(d.cwiseMax(0.0).norm() + std::min(d.maxCoeff(), 0.0));
+        if (dist < best) best = dist, which = static_cast<int>(b);
+      }
+      worst = std::max(worst, best);
+      ++hits[which];
+    }
+  EXPECT_GT(valid, 5000);
+  // z noise is cut at 3.46 sigma; along the ray the point moves by at most |d| = 2 times that.
+  EXPECT_LT(worst, 3.5 * 0.005 * 2.0);
+  for (const char* stone : {"start", "s1", "s2", "s3", "s4"})
+    EXPECT_GT(hits[robot.scenario().FindBox(stone) + 1], 50) << stone;
 }
 
 }  // namespace
