@@ -1,0 +1,207 @@
+#include "footfall/mapping/terrain_mapper.hpp"
+
+#include <octomap/OcTree.h>
+
+#include <chrono>
+#include <sstream>
+#include <stdexcept>
+
+#include "footfall/mapping/crop.hpp"
+#include "footfall/mapping/depth_to_points.hpp"
+#include "footfall/mapping/octree_builder.hpp"
+#include "footfall/mapping/plane_segmenter.hpp"
+#include "footfall/mapping/region_splitter.hpp"
+#include "footfall/mapping/terrain_grid_builder.hpp"
+#include "footfall/mapping/voxel_downsampler.hpp"
+
+namespace footfall::mapping {
+
+const char* ToString(MapStatus s) {
+  switch (s) {
+    case MapStatus::kOk: return "ok";
+    case MapStatus::kBadFrame: return "bad_frame";
+    case MapStatus::kBadPose: return "bad_pose";
+    case MapStatus::kNoValidDepth: return "no_valid_depth";
+    case MapStatus::kNoPointsInRegion: return "no_points_in_region";
+    case MapStatus::kNoPlanes: return "no_planes";
+    case MapStatus::kNoSteppableRegion: return "no_steppable_region";
+  }
+  return "unknown";
+}
+
+namespace {
+
+double NowUs() {
+  using namespace std::chrono;
+  return duration<double, std::micro>(steady_clock::now().time_since_epoch()).count();
+}
+
+std::string CheckPose(const Eigen::Isometry3d& T) {
+  if (!T.matrix().allFinite()) return "base_T_optical is not finite";
+  const Eigen::Matrix3d R = T.linear();
+  const double err = (R.transpose() * R - Eigen::Matrix3d::Identity()).norm();
+  if (err > 1e-3 || R.determinant() < 0.0) {
+    std::ostringstream s;
+    s << "base_T_optical rotation is not a rotation (|R^T R - I| = " << err
+      << ", det = " << R.determinant() << ")";
+    return s.str();
+  }
+  return "";
+}
+
+}  // namespace
+
+struct TerrainMapper::Impl {
+  MapperOptions options;
+  PointSet points, cropped;
+  VoxelCloud voxels;
+  VoxelDownsampler downsampler;
+  HorizontalPlaneSegmenter segmenter;
+  std::vector<PlaneSegment> planes;
+  std::vector<std::int16_t> labels;
+  RegionSplitter splitter;
+  std::vector<RegionCandidate> candidates;
+  TerrainGridBuilder grid_builder;
+  OctreeBuilder octree;
+  std::uint32_t frame_seq = 0;
+};
+
+TerrainMapper::TerrainMapper(const MapperOptions& options) : impl_(std::make_unique<Impl>()) {
+  SetOptions(options);
+}
+TerrainMapper::~TerrainMapper() = default;
+
+void TerrainMapper::SetOptions(const MapperOptions& options) {
+  const std::string why = options.Validate();
+  if (!why.empty()) throw std::invalid_argument("TerrainMapper: " + why);
+  impl_->options = options;
+}
+
+const MapperOptions& TerrainMapper::options() const { return impl_->options; }
+const octomap::OcTree& TerrainMapper::octree() const { return impl_->octree.tree(); }
+bool TerrainMapper::WriteOctreeFile(const std::string& path) const {
+  return impl_->octree.WriteFile(path);
+}
+
+void TerrainMapper::Process(const DepthFrame& frame, const Eigen::Isometry3d& base_T_optical,
+                            TerrainMap* out) {
+  Impl& m = *impl_;
+  const MapperOptions& o = m.options;
+  const double t_start = NowUs();
+  out->frame_seq = ++m.frame_seq;
+  out->times = StageTimes{};
+  out->counts = MapCounts{};
+  out->octomap_resolution = o.voxel_size_m;
+  out->octomap_id = "OcTree";
+  terrain::SteppableGeometry& geo = out->geometry;
+  geo.stamp_s = frame.stamp_s;
+  out->traversable_points.size = 0;
+
+  // Every early exit leaves an empty geometry, an empty tree and the reason.
+  auto finish_empty = [&](MapStatus status, const std::string& why) {
+    out->status = status;
+    out->empty_reason = why;
+    geo.empty = true;
+    geo.regions.clear();
+    geo.grid.Reset(o.roi.x_min, o.roi.y_min, o.voxel_size_m, 0, 0);
+    out->traversable_points.size = 0;
+    m.octree.Build(PointSet{}, o.voxel_size_m);
+    if (o.build_octree)
+      m.octree.Serialize(&out->octomap_data);
+    else
+      out->octomap_data.clear();
+    out->times.total_us = NowUs() - t_start;
+  };
+
+  const std::string frame_problem = frame.Check();
+  if (!frame_problem.empty()) return finish_empty(MapStatus::kBadFrame, frame_problem);
+  const std::string pose_problem = CheckPose(base_T_optical);
+  if (!pose_problem.empty()) return finish_empty(MapStatus::kBadPose, pose_problem);
+
+  double t = NowUs();
+  out->counts.depth = DepthToPoints(frame, base_T_optical, o.min_depth_m, o.max_depth_m, &m.points);
+  out->times.depth_to_points_us = NowUs() - t;
+  const DepthConversionStats& ds = out->counts.depth;
+  if (ds.valid == 0) {
+    std::ostringstream s;
+    s << "no valid depth: " << ds.pixels << " pixels, " << ds.no_return
+      << " without a return (NaN/0/inf), " << ds.out_of_range << " outside [" << o.min_depth_m
+      << ", " << o.max_depth_m << "] m";
+    return finish_empty(MapStatus::kNoValidDepth, s.str());
+  }
+
+  t = NowUs();
+  out->counts.cropped_points = CropToRegionOfInterest(m.points, o.roi, &m.cropped);
+  out->times.crop_us = NowUs() - t;
+  if (m.cropped.size == 0) {
+    std::ostringstream s;
+    s << "no point inside the region of interest x [" << o.roi.x_min << ", " << o.roi.x_max
+      << "] y [" << o.roi.y_min << ", " << o.roi.y_max << "] z [" << o.roi.z_min << ", "
+      << o.roi.z_max << "] m (" << ds.valid << " valid points)";
+    return finish_empty(MapStatus::kNoPointsInRegion, s.str());
+  }
+
+  t = NowUs();
+  m.downsampler.Run(m.cropped, o.roi, o.voxel_size_m, &m.voxels);
+  out->times.downsample_us = NowUs() - t;
+  out->counts.voxels = m.voxels.points.size;
+
+  t = NowUs();
+  m.segmenter.Run(m.voxels, o, &m.planes, &m.labels);
+  out->times.segmentation_us = NowUs() - t;
+  out->counts.planes = static_cast<int>(m.planes.size());
+  if (m.planes.empty()) {
+    std::ostringstream s;
+    s << "no plane within " << o.plane_axis_angle_deg << " deg of level with at least "
+      << o.min_plane_area_m2 << " m^2 of inliers among " << m.voxels.points.size << " voxels";
+    return finish_empty(MapStatus::kNoPlanes, s.str());
+  }
+
+  t = NowUs();
+  RegionSplitStats split;
+  SampleFootprint footprint;
+  footprint.camera = base_T_optical.translation().cast<float>();
+  footprint.inv_focal_px =
+      o.splat_sample_footprint ? static_cast<float>(1.0 / frame.intrinsics.fx) : 0.0f;
+  m.splitter.Run(m.voxels, m.planes, m.labels, footprint, o, &m.candidates, &split);
+  out->times.region_split_us = NowUs() - t;
+  out->counts.region_candidates = static_cast<int>(m.candidates.size());
+  out->counts.rejected_small = split.too_small;
+  out->counts.rejected_tilted = split.too_tilted;
+
+  t = NowUs();
+  GridBuildStats gs;
+  m.grid_builder.Build(m.voxels, m.planes, m.candidates, o, &geo,
+                       o.keep_traversable_points || o.build_octree ? &out->traversable_points : nullptr,
+                       &gs);
+  out->times.grid_build_us = NowUs() - t;
+  out->counts.rejected_small += gs.too_small;
+  out->counts.rejected_narrow = gs.too_narrow;
+  out->counts.forbidden = gs.forbidden;
+  out->counts.traversable_points = out->traversable_points.size;
+  if (geo.regions.empty()) {
+    std::ostringstream s;
+    s << "no steppable region: " << m.planes.size() << " planes, " << split.components
+      << " pieces; dropped " << out->counts.rejected_small << " small, "
+      << split.too_tilted << " tilted, " << gs.too_narrow << " narrow, " << gs.forbidden
+      << " forbidden floor";
+    return finish_empty(MapStatus::kNoSteppableRegion, s.str());
+  }
+
+  t = NowUs();
+  if (o.build_octree) {
+    m.octree.Build(out->traversable_points, o.voxel_size_m);
+    m.octree.Serialize(&out->octomap_data);
+  } else {
+    out->octomap_data.clear();
+  }
+  out->times.octree_us = NowUs() - t;
+  if (!o.keep_traversable_points) out->traversable_points.size = 0;
+
+  out->status = MapStatus::kOk;
+  out->empty_reason.clear();
+  geo.empty = false;
+  out->times.total_us = NowUs() - t_start;
+}
+
+}  // namespace footfall::mapping
