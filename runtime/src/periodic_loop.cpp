@@ -3,6 +3,7 @@
 #include <pthread.h>
 #include <sched.h>
 #include <sys/mman.h>
+#include <sys/prctl.h>
 #include <time.h>
 
 #include <cerrno>
@@ -112,11 +113,16 @@ void PeriodicLoop::ThreadMain() {
                     options_.priority, std::strerror(rc));
     }
   }
+  // The default 50 us timer slack would be added to every wake-up.
+  prctl(PR_SET_TIMERSLACK, 1UL, 0, 0, 0);
+  const std::int64_t spin_ns = static_cast<std::int64_t>(options_.spin_us) * 1000;
   std::int64_t deadline = MonotonicNs() + period_ns_;
   std::uint64_t index = 0;
   while (!stop_.load(std::memory_order_relaxed)) {
-    const timespec ts = ToTimespec(deadline);
+    const timespec ts = ToTimespec(deadline - spin_ns);
     while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
+    }
+    while (spin_ns > 0 && MonotonicNs() < deadline) {
     }
     if (stop_.load(std::memory_order_relaxed)) break;
     const std::int64_t now = MonotonicNs();

@@ -24,6 +24,9 @@ struct RealtimeOptions {
   int priority = 80;        ///< SCHED_FIFO priority, 1..99
   bool lock_memory = false; ///< mlockall(MCL_CURRENT | MCL_FUTURE); warning if refused
   int cpu = -1;             ///< pin to this CPU; -1 = no pinning
+  /// Sleep until this long before the deadline, then spin to it: trades up to spin_us of
+  /// CPU per tick for wake-up jitter (a loaded VM's scheduler wakes sleepers late).
+  int spin_us = 0;
 };
 
 /// What one tick is told.
