@@ -90,6 +90,21 @@ TEST(Scenario, ShippedCoursesHaveTheRequestedShape) {
     EXPECT_NEAR(b.TopZ(), 0.1, 0.035) << b.name;
   }
   EXPECT_GT(last - first, 2.9);  // three metres of stones
+  // Walkable by the 0.22 x 0.12 m foot at ~0.25-0.3 m steps: stone k to k+1 alternates
+  // sides, advances 0.25-0.31 m, changes height by at most 5 cm, and each stone is at
+  // least as long and wide as the foot with margin.
+  for (int k = 1; k < 11; ++k) {
+    const auto& a = stones.terrain[stones.FindBox("s" + std::to_string(k))];
+    const auto& b = stones.terrain[stones.FindBox("s" + std::to_string(k + 1))];
+    EXPECT_GT(a.center.y() * b.center.y(), -1.0) << k;
+    EXPECT_LT(a.center.y() * b.center.y(), 0.0) << k;
+    EXPECT_GE(b.center.x() - a.center.x(), 0.25) << k;
+    EXPECT_LE(b.center.x() - a.center.x(), 0.31) << k;
+    EXPECT_LE(std::abs(b.TopZ() - a.TopZ()), 0.05) << k;
+    EXPECT_GT(a.size.x(), 0.22 + 0.03) << k;
+    EXPECT_GT(a.size.y(), 0.12 + 0.10) << k;
+  }
+  EXPECT_GT(stones.terrain[stones.FindBox("s1")].center.y(), 0);  // left foot first
 
   const Scenario beam = LoadScenario(testing::ScenarioPath("narrow_path"));
   const auto& b = beam.terrain[beam.FindBox("beam")];

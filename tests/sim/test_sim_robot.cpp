@@ -271,3 +271,46 @@ TEST(SimRobot, HeadCameraPointsLieOnTheReportedTerrain) {
 
 }  // namespace
 }  // namespace footfall::sim
+
+namespace footfall::sim {
+namespace {
+
+TEST(SimRobot, RefusesNonFiniteCommandsAndReportsNoWarningsWhenHealthy) {
+  SimRobot robot(testing::FlatScenario());
+  JointTargets bad;
+  bad.mode = CommandMode::kPosition;
+  bad.position = StandingPose();
+  bad.position[4] = std::nan("");
+  EXPECT_FALSE(robot.SetCommand(bad));
+  for (int i = 0; i < 200; ++i) robot.Step();
+  EXPECT_NEAR(robot.truth().pelvis.translation().z(), kStandingPelvisHeightM, 0.01);
+  EXPECT_EQ(robot.physics_warning(), nullptr);
+}
+
+TEST(SimRobot, OptionalSensorNoiseIsSeededAndHasItsSpread) {
+  SimRobotOptions o;
+  o.noise.joint_position_rad = 0.001;
+  o.noise.ft_force_n = 2.0;
+  o.noise.seed = 3;
+  SimRobot exact(testing::FlatScenario());
+  SimRobot a(testing::FlatScenario(), o), b(testing::FlatScenario(), o);
+  double s2 = 0;
+  int n = 0;
+  for (int i = 0; i < 300; ++i) {
+    exact.Step();
+    a.Step();
+    b.Step();
+    ASSERT_EQ(a.sensors().joint_position, b.sensors().joint_position);
+    for (int j = 0; j < kNumJoints; ++j, ++n) {
+      const double e = a.sensors().joint_position[j] - exact.sensors().joint_position[j];
+      s2 += e * e;
+    }
+  }
+  EXPECT_NEAR(std::sqrt(s2 / n), 0.001, 0.0001);
+  EXPECT_EQ(a.sensors().imu_angular_velocity, exact.sensors().imu_angular_velocity);  // no gyro noise
+  // The truth is noise-free.
+  EXPECT_TRUE(a.truth().pelvis.isApprox(exact.truth().pelvis, 1e-12));
+}
+
+}  // namespace
+}  // namespace footfall::sim

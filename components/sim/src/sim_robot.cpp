@@ -43,6 +43,15 @@ void SimRobotOptions::Validate() const {
   if (!(physics_dt > 0) || physics_dt > 0.01) Reject("physics_dt", physics_dt, "must be in (0, 0.01] s");
   if (physics_steps_per_control < 1)
     Reject("physics_steps_per_control", physics_steps_per_control, "must be >= 1");
+  const std::pair<const char*, double> sds[] = {
+      {"noise.joint_position_rad", noise.joint_position_rad},
+      {"noise.joint_velocity_rad_s", noise.joint_velocity_rad_s},
+      {"noise.gyro_rad_s", noise.gyro_rad_s},
+      {"noise.accel_m_s2", noise.accel_m_s2},
+      {"noise.ft_force_n", noise.ft_force_n},
+      {"noise.ft_torque_nm", noise.ft_torque_nm}};
+  for (const auto& [field, sd] : sds)
+    if (!(sd >= 0) || !std::isfinite(sd)) Reject(field, sd, "must be finite and >= 0");
 }
 
 SimRobot::SimRobot(const Scenario& scenario, const SimRobotOptions& options)
@@ -51,6 +60,7 @@ SimRobot::SimRobot(const Scenario& scenario, const SimRobotOptions& options)
       events_(scenario) {
   mjModel* m = scene_.mutable_model();
   m->opt.timestep = options_.physics_dt;
+  rng_.seed(options_.noise.seed);
   data_ = mj_makeData(m);
   if (!data_) throw std::runtime_error("SimRobot: mj_makeData failed");
 
@@ -121,10 +131,51 @@ SimRobot::~SimRobot() { mj_deleteData(data_); }
 
 double SimRobot::time() const { return data_->time; }
 
-void SimRobot::SetCommand(const JointTargets& command) {
+bool SimRobot::SetCommand(const JointTargets& command) {
+  for (int i = 0; i < kNumJoints; ++i)
+    if (!std::isfinite(command.position[i]) || !std::isfinite(command.velocity[i]) ||
+        !std::isfinite(command.torque[i]))
+      return false;
+  if (command.mode != CommandMode::kHold && command.mode != CommandMode::kPosition &&
+      command.mode != CommandMode::kDamp)
+    return false;
   if (command.mode == CommandMode::kHold && command_.mode != CommandMode::kHold)
     for (int i = 0; i < kNumJoints; ++i) hold_[i] = data_->qpos[qpos_adr_[i]];
   command_ = command;
+  return true;
+}
+
+const char* SimRobot::physics_warning() const {
+  static const char* kNames[mjNWARNING] = {"mjWARN_INERTIA",   "mjWARN_CONTACTFULL",
+                                           "mjWARN_CNSTRFULL", "mjWARN_VGEOMFULL",
+                                           "mjWARN_BADQPOS",   "mjWARN_BADQVEL",
+                                           "mjWARN_BADQACC",   "mjWARN_BADCTRL"};
+  for (int i = 0; i < mjNWARNING; ++i)
+    if (data_->warning[i].number > 0) return kNames[i];
+  return nullptr;
+}
+
+// Box-Muller on the raw 64-bit stream (the same sequence on every standard library).
+double SimRobot::Normal() {
+  const double u1 = (static_cast<double>(rng_() >> 11) + 0.5) * (1.0 / 9007199254740992.0);
+  const double u2 = static_cast<double>(rng_() >> 11) * (1.0 / 9007199254740992.0);
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
+}
+
+void SimRobot::AddSensorNoise() {
+  const SensorNoise& n = options_.noise;
+  auto add = [this](double sd, double* x, int count) {
+    if (sd == 0) return;
+    for (int i = 0; i < count; ++i) x[i] += sd * Normal();
+  };
+  add(n.joint_position_rad, sensors_.joint_position.data(), kNumJoints);
+  add(n.joint_velocity_rad_s, sensors_.joint_velocity.data(), kNumJoints);
+  add(n.gyro_rad_s, sensors_.imu_angular_velocity.data(), 3);
+  add(n.accel_m_s2, sensors_.imu_linear_acceleration.data(), 3);
+  for (Wrench* w : {&sensors_.left_ankle_wrench, &sensors_.right_ankle_wrench}) {
+    add(n.ft_force_n, w->force.data(), 3);
+    add(n.ft_torque_nm, w->torque.data(), 3);
+  }
 }
 
 void SimRobot::ApplyEvents() {
@@ -212,6 +263,8 @@ void SimRobot::Sample() {
     }
     (side == 0 ? sensors_.left_ankle_wrench : sensors_.right_ankle_wrench) = w;
   }
+
+  AddSensorNoise();
 
   truth_.stamp_s = stamp;
   truth_.pelvis = Eigen::Isometry3d::Identity();

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,18 @@
 
 namespace footfall::sim {
 
+/// Optional white noise on what the sensors report (sd per component; 0 = exact, the
+/// default). Drawn from a seeded generator in a fixed order, so runs stay deterministic.
+struct SensorNoise {
+  double joint_position_rad = 0.0;  ///< encoder noise, rad
+  double joint_velocity_rad_s = 0.0;
+  double gyro_rad_s = 0.0;
+  double accel_m_s2 = 0.0;
+  double ft_force_n = 0.0;
+  double ft_torque_nm = 0.0;
+  std::uint64_t seed = 1;  ///< the scenario's seed + trial, typically
+};
+
 struct SimRobotOptions {
   std::string model_path = DefaultBipedModelPath();  ///< the robot's MJCF
   double kp = kServoKp;            ///< servo stiffness, N m/rad, >= 0
@@ -34,6 +47,7 @@ struct SimRobotOptions {
   /// Remove the foot's own weight from the F/T reading (robot_model.md "Sensors"), so a
   /// standing robot's two ankle forces sum to its whole weight.
   bool compensate_foot_weight = true;
+  SensorNoise noise;  ///< none by default
 
   /// Throws std::invalid_argument naming the field.
   void Validate() const;
@@ -50,8 +64,10 @@ class SimRobot {
   SimRobot& operator=(const SimRobot&) = delete;
 
   /// The targets used from the next physics step on. A switch to kHold latches the joint
-  /// positions measured at that moment.
-  void SetCommand(const JointTargets& command);
+  /// positions measured at that moment. A command with a non-finite value is refused
+  /// (returns false; the previous command stays), so a bad controller output cannot
+  /// poison the physics.
+  bool SetCommand(const JointTargets& command);
   /// Gait information for gait-triggered events, from the controller's status.
   void SetGaitInfo(const GaitInfo& gait) { gait_ = gait; }
 
@@ -82,6 +98,11 @@ class SimRobot {
   mjData* data() { return data_; }
   const mjData* data() const { return data_; }
 
+  /// MuJoCo's warnings so far (contact buffer full, unstable accelerations and the
+  /// automatic reset that follows...): the name of the first kind raised, or nullptr. A
+  /// run with a warning is not trustworthy (report it as an error).
+  const char* physics_warning() const;
+
   /// Whole-body mass from the model, kg.
   double total_mass() const { return total_mass_; }
 
@@ -90,6 +111,8 @@ class SimRobot {
   void ApplyServos();
   void Sample();
   void ClassifyContacts();
+  void AddSensorNoise();
+  double Normal();
 
   SimRobotOptions options_;
   SimScene scene_;
@@ -111,6 +134,7 @@ class SimRobot {
   std::array<double, kNumJoints> q_sample_{}, dq_sample_{}, tau_sample_{};
   GaitInfo gait_;
   double total_mass_ = 0;
+  std::mt19937_64 rng_;
 
   RobotSensors sensors_;
   GroundTruth truth_;
