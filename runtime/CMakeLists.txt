@@ -23,3 +23,10 @@ target_link_libraries(footfall_runtime
 
 add_executable(footfall tools/footfall.cpp)
 target_link_libraries(footfall PRIVATE footfall_runtime CLI11::CLI11)
+
+# A CMake package in the build tree: out-of-tree component libraries use
+# find_package(footfall) with footfall_DIR=<build dir> (tests/runtime/out_of_tree).
+export(TARGETS footfall_runtime footfall_msgs NAMESPACE footfall::
+       FILE ${PROJECT_BINARY_DIR}/footfallTargets.cmake)
+configure_file(${PROJECT_SOURCE_DIR}/cmake/footfallConfig.cmake.in
+               ${PROJECT_BINARY_DIR}/footfallConfig.cmake @ONLY)

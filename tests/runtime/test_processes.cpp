@@ -186,3 +186,46 @@ TEST(Processes, TwoHostsInNetworkNamespacesExchangeFootstepPlans) {
   const auto got = lines();
   for (std::uint32_t i = 0; i < 20; ++i) EXPECT_EQ(got[i], ft::PlanDigest(ft::MakePlan(i))) << "plan " << i;
 }
+
+TEST(Processes, ComponentBuiltOutsideTheTreeJoinsAGraph) {
+  const std::string dir = ft::TempDir("out_of_tree");
+  const std::string src = FOOTFALL_SOURCE_DIR "/tests/runtime/out_of_tree";
+  ASSERT_EQ(std::system(("cmake -S " + src + " -B " + dir + "/build -DCMAKE_BUILD_TYPE=Release -Dfootfall_DIR=" +
+                         FOOTFALL_BINARY_DIR + " > " + dir + "/configure.log 2>&1")
+                            .c_str()),
+            0)
+      << ft::ReadFile(dir + "/configure.log");
+  ASSERT_EQ(std::system(("cmake --build " + dir + "/build > " + dir + "/build.log 2>&1").c_str()), 0)
+      << ft::ReadFile(dir + "/build.log");
+  const std::string out_file = dir + "/doubled.txt";
+  ft::WriteFile(dir + "/graph.yaml", fmt::format(R"(launch:
+  - dds: {{enabled: false}}
+  - node_container:
+      name: host
+      composable_node:
+        - {{pkg: my_footfall_components, plugin: my_pkg::PlanDoubler, name: doubler}}
+        - pkg: footfall_test_components
+          plugin: footfall::test::PlanListener
+          name: listener
+          param: [{{name: topic, value: /test/doubled}}, {{name: out_file, value: "{}"}}]
+        - pkg: footfall_test_components
+          plugin: footfall::test::PlanTalker
+          name: talker
+          param: [{{name: count, value: 5}}, {{name: period_s, value: 0.01}}]
+)",
+                                                 out_file));
+  setenv("FOOTFALL_COMPONENT_PATH", (dir + "/build").c_str(), 1);
+  ft::ChildProcess run({kFootfall, "run", dir + "/graph.yaml", "--duration", "3"}, dir + "/run.log");
+  ASSERT_TRUE(run.Wait(30));
+  unsetenv("FOOTFALL_COMPONENT_PATH");
+  EXPECT_EQ(run.exit_code(), 0) << run.Output();
+  std::stringstream ss(ft::ReadFile(out_file));
+  std::vector<std::string> got;
+  for (std::string l; std::getline(ss, l);) got.push_back(l);
+  ASSERT_EQ(got.size(), 5u) << run.Output();
+  for (std::uint32_t i = 0; i < 5; ++i) {
+    auto expected = ft::MakePlan(i);
+    expected.request_seq(2 * i);
+    EXPECT_EQ(got[i], ft::PlanDigest(expected));
+  }
+}
