@@ -229,3 +229,21 @@ TEST(DepthCamera, NearerBoxOccludesAndCullingKeepsVisibleBoxes) {
 
 }  // namespace
 }  // namespace footfall::sim
+
+namespace footfall::sim {
+namespace {
+
+TEST(DepthCamera, MillimetreImageRoundsAndMarksMissingAsZero) {
+  const std::vector<float> m = {1.2344f, std::nanf(""), 0.0f, 70.0f, 2.0005f};
+  std::vector<std::uint16_t> mm;
+  ToMillimetres16(m, &mm);
+  ASSERT_EQ(mm.size(), m.size());
+  EXPECT_EQ(mm[0], 1234);
+  EXPECT_EQ(mm[1], 0);
+  EXPECT_EQ(mm[2], 0);
+  EXPECT_EQ(mm[3], 65535);
+  EXPECT_EQ(mm[4], 2001);
+}
+
+}  // namespace
+}  // namespace footfall::sim

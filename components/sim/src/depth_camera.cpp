@@ -211,4 +211,14 @@ void DepthCamera::AddNoise(std::vector<float>* depth_m) {
   }
 }
 
+void ToMillimetres16(const std::vector<float>& depth_m, std::vector<std::uint16_t>* depth_mm) {
+  depth_mm->resize(depth_m.size());
+  for (std::size_t i = 0; i < depth_m.size(); ++i) {
+    const float z = depth_m[i];
+    (*depth_mm)[i] = std::isnan(z) || z <= 0 ? 0
+                                             : static_cast<std::uint16_t>(
+                                                   std::min(65535.0f, std::round(z * 1000.0f)));
+  }
+}
+
 }  // namespace footfall::sim

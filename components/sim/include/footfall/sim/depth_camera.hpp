@@ -91,4 +91,9 @@ class DepthCamera {
   int last_boxes_cast_ = 0;
 };
 
+/// A depth image in metres (NaN = no return) as 16UC1 millimetres, the Kinect's own
+/// format: rounded to the nearest mm, 0 = no return, clamped to 65535. Allocates only to
+/// size the output.
+void ToMillimetres16(const std::vector<float>& depth_m, std::vector<std::uint16_t>* depth_mm);
+
 }  // namespace footfall::sim
