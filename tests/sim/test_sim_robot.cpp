@@ -314,3 +314,55 @@ TEST(SimRobot, OptionalSensorNoiseIsSeededAndHasItsSpread) {
 
 }  // namespace
 }  // namespace footfall::sim
+
+namespace footfall::sim {
+namespace {
+
+TEST(SimRobot, StandsOnEveryShippedScenarioAndAtAYawedStart) {
+  std::vector<Scenario> all;
+  for (const char* name : {"flat", "stepping_stones", "moving_stone", "narrow_path"})
+    all.push_back(LoadScenario(testing::ScenarioPath(name)));
+  Scenario yawed = testing::PlatformScenario();
+  yawed.robot.yaw = 0.6;
+  all.push_back(yawed);
+  for (const Scenario& s : all) {
+    SCOPED_TRACE(s.name);
+    SimRobot robot(s);
+    const double z0 = robot.truth().pelvis.translation().z();
+    for (int i = 0; i < 1000; ++i) robot.Step();
+    EXPECT_NEAR(robot.truth().pelvis.translation().z(), z0, 0.01);
+    EXPECT_TRUE(robot.contacts().foot_on_terrain[0] && robot.contacts().foot_on_terrain[1]);
+    EXPECT_FALSE(robot.contacts().foot_on_forbidden[0] || robot.contacts().foot_on_forbidden[1]);
+    EXPECT_FALSE(robot.contacts().non_foot_on_terrain);
+    const double yaw = std::atan2(robot.truth().pelvis.linear()(1, 0), robot.truth().pelvis.linear()(0, 0));
+    EXPECT_NEAR(yaw, s.robot.yaw, 0.01);
+    EXPECT_EQ(robot.physics_warning(), nullptr);
+  }
+}
+
+TEST(SimScene, MissingModelFileIsReported) {
+  try {
+    SimScene scene(testing::FlatScenario(), "/nonexistent/biped.xml");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "SimScene: cannot read the robot model '/nonexistent/biped.xml'");
+  }
+}
+
+TEST(SimScene, TerrainBecomesGeomsAndBoxes) {
+  const Scenario s = LoadScenario(testing::ScenarioPath("stepping_stones"));
+  SimScene scene(s);
+  ASSERT_EQ(scene.initial_boxes().size(), s.terrain.size() + 1);
+  EXPECT_EQ(scene.initial_boxes()[0].name, "floor");
+  EXPECT_TRUE(scene.initial_boxes()[0].forbidden);
+  EXPECT_DOUBLE_EQ(scene.initial_boxes()[0].pose.translation().z() + 0.5 * scene.initial_boxes()[0].size.z(), 0.0);
+  for (std::size_t i = 0; i < s.terrain.size(); ++i) {
+    const int g = scene.box_geom(static_cast<int>(i) + 1);
+    EXPECT_EQ(scene.geom_box(g), static_cast<int>(i) + 1);
+    EXPECT_NEAR(2 * scene.model()->geom_size[3 * g], s.terrain[i].size.x(), 1e-12);
+    EXPECT_EQ(scene.box_mocap(static_cast<int>(i) + 1), -1);  // no events: all static
+  }
+}
+
+}  // namespace
+}  // namespace footfall::sim
