@@ -13,3 +13,27 @@ target_include_directories(test_runtime_processes PRIVATE fixtures)
 target_include_directories(test_runtime_idl_schema PRIVATE fixtures)
 add_dependencies(test_runtime_processes footfall footfall_test_components)
 add_dependencies(test_runtime_launch_config footfall_test_components)
+
+# A reader written with another vendor's DDS (Cyclone), its types compiled by Cyclone's
+# idlc from the same IDL: proof that any conforming DDS tool can read the graph.
+find_package(CycloneDDS REQUIRED)
+find_program(CYCLONE_IDLC idlc REQUIRED)
+set(CYC_GEN ${CMAKE_CURRENT_BINARY_DIR}/cyclone_gen)
+set(CYC_SOURCES "")
+foreach(entry ${FOOTFALL_IDL_TYPES})
+  string(REPLACE "/" ";" parts ${entry})
+  list(GET parts 0 pkg)
+  list(GET parts 1 name)
+  set(idl ${PROJECT_SOURCE_DIR}/idl/${pkg}/msg/${name}.idl)
+  set(out ${CYC_GEN}/${pkg}/msg/${name}.c ${CYC_GEN}/${pkg}/msg/${name}.h)
+  add_custom_command(OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CYC_GEN}
+    COMMAND ${CYCLONE_IDLC} -I ${PROJECT_SOURCE_DIR}/idl -b ${PROJECT_SOURCE_DIR}/idl -o ${CYC_GEN} ${idl}
+    DEPENDS ${idl} COMMENT "idlc (Cyclone) ${pkg}/msg/${name}.idl" VERBATIM)
+  list(APPEND CYC_SOURCES ${CYC_GEN}/${pkg}/msg/${name}.c)
+endforeach()
+add_executable(cyclone_plan_reader cyclone/cyclone_plan_reader.c ${CYC_SOURCES})
+target_include_directories(cyclone_plan_reader PRIVATE ${CYC_GEN})
+target_link_libraries(cyclone_plan_reader PRIVATE CycloneDDS::ddsc)
+target_compile_options(cyclone_plan_reader PRIVATE -w)
+add_dependencies(test_runtime_processes cyclone_plan_reader)

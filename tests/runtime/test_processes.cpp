@@ -229,3 +229,59 @@ TEST(Processes, ComponentBuiltOutsideTheTreeJoinsAGraph) {
     EXPECT_EQ(got[i], ft::PlanDigest(expected));
   }
 }
+
+TEST(Processes, CycloneDdsReaderReceivesAFootfallTopic) {
+  const std::string dir = ft::TempDir("cyclone");
+  // Plans keep coming for a while: Cyclone's discovery over loopback can take seconds and
+  // a reliable volatile reader only gets what is written after it matched.
+  ft::WriteFile(dir + "/talker.yaml", TalkerConfig(34, 400, 0.05, 1, "udpv4"));
+  ft::ChildProcess reader({FOOTFALL_BINARY_DIR "/bin/cyclone_plan_reader", "34", "rt/test/plans", "5", "40"},
+                          dir + "/reader.log");
+  ft::ChildProcess talker({kFootfall, "run", dir + "/talker.yaml", "--duration", "45"}, dir + "/talker.log");
+  ASSERT_TRUE(reader.Wait(50)) << reader.Output();
+  EXPECT_EQ(reader.exit_code(), 0) << reader.Output() << "\ntalker:\n" << talker.Output();
+  std::stringstream ss(reader.Output());
+  int compared = 0;
+  for (std::string line; std::getline(ss, line);) {
+    if (line.rfind("PLAN ", 0) != 0) continue;
+    const std::string digest = line.substr(5);
+    // The fourth field is request_seq: the plan number the talker sent.
+    std::stringstream fields(digest);
+    std::string f;
+    for (int k = 0; k < 4; ++k) std::getline(fields, f, '/');
+    const auto seq = static_cast<std::uint32_t>(std::stoul(f));
+    EXPECT_EQ(digest, ft::PlanDigest(ft::MakePlan(seq)));
+    ++compared;
+  }
+  EXPECT_EQ(compared, 5);
+}
+
+TEST(Processes, DiscoveryServerConnectsProcessesWithoutMulticast) {
+  // Both sides are clients of a `fastdds discovery` server; no multicast discovery at all.
+  const std::string dir = ft::TempDir("discovery_server");
+  const int port = 20000 + static_cast<int>(getpid() % 20000);
+  const std::string server = "127.0.0.1:" + std::to_string(port);
+  ft::ChildProcess ds({"fastdds", "discovery", "-i", "0", "-l", "127.0.0.1", "-p", std::to_string(port)},
+                      dir + "/server.log");
+  std::string cfg = TalkerConfig(35, 10, 0.02, 1, "udpv4");
+  cfg.replace(cfg.find("transports: [udpv4]}"), 20,
+              "transports: [udpv4], discovery: {mode: server, server: \"" + server + "\", server_id: 0}}");
+  ft::WriteFile(dir + "/talker.yaml", cfg);
+  fr::ContextOptions o;
+  o.dds.domain_id = 35;
+  o.dds.shared_memory = false;
+  o.dds.discovery = fr::DdsOptions::Discovery::kServer;
+  o.dds.server = server;
+  fr::Context ctx(o);
+  fr::ComponentOptions co;
+  co.context = &ctx;
+  co.name = "collector";
+  Collector collector(co);
+  ctx.Start();
+  ft::ChildProcess talker({kFootfall, "run", dir + "/talker.yaml", "--duration", "30"}, dir + "/talker.log");
+  ASSERT_TRUE(WaitFor([&] { return collector.Count() >= 10; }, 30))
+      << "talker:\n" << talker.Output() << "\nserver:\n" << ds.Output();
+  std::lock_guard<std::mutex> lock(collector.mutex);
+  for (std::uint32_t i = 0; i < 10; ++i) EXPECT_EQ(ft::PlanDigest(*collector.got[i]), ft::PlanDigest(ft::MakePlan(i)));
+  ctx.Stop();
+}
