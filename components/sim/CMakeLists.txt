@@ -11,6 +11,7 @@ add_library(footfall_sim STATIC
   src/sim_robot.cpp
   src/sim_scene.cpp
   src/stepping_stone_generator.cpp
+  src/touchdown_recorder.cpp
   src/vio_model.cpp)
 target_include_directories(footfall_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(footfall_sim PUBLIC footfall_sim_camera mujoco::mujoco Eigen3::Eigen

@@ -1,5 +1,5 @@
 footfall_add_gtest(NAME test_depth_camera SOURCES test_depth_camera.cpp LIBS footfall_sim_camera)
-foreach(t sim_robot scenario scripted_events biped_model judge vio_model stepping_stone_generator)
+foreach(t sim_robot scenario scripted_events biped_model judge vio_model stepping_stone_generator touchdown_recorder)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.cpp)
     footfall_add_gtest(NAME test_${t} SOURCES test_${t}.cpp LIBS footfall_sim)
   endif()
