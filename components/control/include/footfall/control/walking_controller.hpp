@@ -1,0 +1,209 @@
+// The walking controller (paper Sec. VI, motion host of Fig. 2): Step Data Buffer ->
+// preview control -> swing trajectory -> stabiliser -> pelvis fix and leg IK, one Tick()
+// per 2 ms control period.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "footfall/control/change_result.hpp"
+#include "footfall/control/com_model.hpp"
+#include "footfall/control/preview_controller.hpp"
+#include "footfall/control/quintic.hpp"
+#include "footfall/control/robot_model.hpp"
+#include "footfall/control/stabiliser.hpp"
+#include "footfall/control/state_estimator.hpp"
+#include "footfall/control/step_data_buffer.hpp"
+#include "footfall/control/swing_trajectory.hpp"
+#include "footfall/control/types.hpp"
+#include "footfall/control/walking_state_machine.hpp"
+
+namespace footfall::control {
+
+/// Every parameter of the controller, one struct per part. Defaults are documented in
+/// each part's header and in docs/control.md.
+struct WalkingControllerOptions {
+  RobotModel model;
+  PreviewOptions preview;            ///< preview.dt is the control period
+  StepDataBufferOptions buffer;
+  SwingOptions swing;
+  StabiliserOptions stabiliser;      ///< com_height, mass, foot size are taken from preview/model
+  StateEstimatorOptions estimator;   ///< estimator.dt is taken from preview.dt
+  StateMachineOptions state_machine;
+  /// Walking ends (stopping) when a footstep request has gone unanswered this long, s;
+  /// 0 = never.
+  double planner_timeout_s = 1.0;
+  /// Ask the planner once per single support when this fraction of it has passed.
+  double request_phase = 0.05;
+  /// While standing with a non-zero walk command, ask this often, s.
+  double standing_request_period_s = 0.5;
+  /// Time to bring the CoM from its initial height to preview.com_height, s.
+  double height_settle_s = 1.0;
+  int pelvis_iterations = 3;         ///< fixed-point iterations of the pelvis fix
+  /// Mid-feet position (x, y) of the controller's world frame at start, m.
+  Eigen::Vector2d start_position = Eigen::Vector2d::Zero();
+  /// Empty when valid, else the field and value.
+  std::string Validate() const;
+};
+
+/// Tick() outcome.
+enum class TickStatus : std::uint8_t {
+  kOk = 0,
+  kIkLimited = 1,     ///< a joint was clamped to its limit this tick (targets still valid)
+  kIkUnreachable = 2, ///< a foot target was beyond the leg; the leg is stretched towards it
+  kBadInput = 3,      ///< non-finite sensor input; the last targets are repeated
+  kFallen = 4,        ///< fallen (latched); the last targets are repeated
+  kFault = 5,         ///< fault (latched); the last targets are repeated
+};
+const char* Name(TickStatus s);
+
+/// The joint position targets for the servos, robot_model.md order.
+struct JointTargets {
+  std::array<double, kNumJoints> position{};  ///< rad
+  std::array<double, kNumJoints> velocity{};  ///< rad/s (derivative of the command)
+  TickStatus status = TickStatus::kOk;
+  WalkingState state = WalkingState::kStanding;
+};
+
+/// Every internal signal, for logging and plots (lipm_walking_controller habit).
+struct ControllerSignals {
+  double t = 0.0;
+  WalkingState state = WalkingState::kStanding;
+  GaitPhase phase = GaitPhase::kStanding;
+  Eigen::Vector3d com_ref = Eigen::Vector3d::Zero();      ///< preview model CoM, m
+  Eigen::Vector3d com_vel_ref = Eigen::Vector3d::Zero();  ///< m/s
+  Eigen::Vector3d com_cmd = Eigen::Vector3d::Zero();      ///< after the stabiliser, m
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();          ///< estimated, m
+  Eigen::Vector3d com_vel = Eigen::Vector3d::Zero();      ///< estimated, m/s
+  Eigen::Vector2d zmp_ref = Eigen::Vector2d::Zero();      ///< from the buffer, m
+  Eigen::Vector2d zmp_model = Eigen::Vector2d::Zero();    ///< preview model's C x, m
+  Eigen::Vector2d zmp = Eigen::Vector2d::Zero();          ///< measured (F/T), m
+  Eigen::Vector2d zmp_compensated = Eigen::Vector2d::Zero();
+  Eigen::Vector2d dcm_ref = Eigen::Vector2d::Zero(), dcm = Eigen::Vector2d::Zero();
+  bool swinging = false;
+  Side swing_side = Side::kLeft;
+  SwingState swing;                                       ///< commanded swing foot
+  FootPose foot_cmd[2];                                   ///< commanded soles (left, right)
+  Eigen::Vector3d pelvis_cmd = Eigen::Vector3d::Zero();
+  Eigen::Vector2d tilt = Eigen::Vector2d::Zero();
+  double fz[2] = {0, 0};
+  StabiliserOutput stabiliser;
+  IkStatus ik[2] = {IkStatus::kOk, IkStatus::kOk};
+  double pelvis_residual = 0.0;  ///< CoM error after the pelvis fix, m
+  int completed_steps = 0;
+  int buffered_steps = 0;
+};
+
+/// A footstep request for the planner (footfall/msg/FootstepRequest.idl, DESIGN.md
+/// footstep protocol). Poses are relative to the levelled base (pelvis position, pelvis
+/// yaw, gravity-aligned): frame "base_level".
+struct FootstepRequestInfo {
+  std::uint32_t seq = 0;
+  double stamp = 0.0;                        ///< controller time, s
+  Footstep stance;                           ///< stance foot (side, pose)
+  Footstep swing_target;                     ///< where the swing foot is heading (or stands)
+  bool swinging = false;
+  int buffered_count = 0;                    ///< steps after the swing target
+  std::array<Footstep, 8> buffered{};
+  Eigen::Vector3d command = Eigen::Vector3d::Zero();  ///< vx, vy (m/s), yaw rate (rad/s)
+  double time_to_touchdown_s = 0.0;
+};
+
+/// The walking controller facade. One thread calls everything (the adapter queues plans
+/// into the control thread). Tick() never allocates and never throws; the plan methods
+/// never allocate either (the reason of a refusal is a fixed buffer).
+class WalkingController {
+ public:
+  /// @throws std::invalid_argument naming the option when options.Validate() fails.
+  explicit WalkingController(const WalkingControllerOptions& options = WalkingControllerOptions());
+
+  /// One control period at time t (s). The first call initialises from the sensors (the
+  /// robot should be standing on both feet).
+  JointTargets Tick(const SensorInput& in, double t);
+
+  /// Replaces the buffer's not-yet-landed steps (controller world frame). steps[0] is the
+  /// next landing; mid-swing it is the swinging step, subject to the landing-change bounds.
+  ChangeResult SetPlan(const Footstep* steps, int count, double t);
+  ChangeResult SetPlan(const std::vector<Footstep>& steps, double t) {
+    return SetPlan(steps.data(), static_cast<int>(steps.size()), t);
+  }
+  /// The planner's answer: steps relative to the stance sole of request `request_seq`
+  /// (x forward, y left of that sole, yaw relative). Refused if the request is unknown or a
+  /// step has landed since it was made.
+  ChangeResult SetPlanFromRequest(std::uint32_t request_seq, const Footstep* steps_rel, int count,
+                                  double t);
+  /// Changes one buffered step (0 = next landing).
+  ChangeResult ModifyStep(int index, const Footstep& step, double t);
+  /// Stop on request: drop every step after the swinging one; ends in double support.
+  void RequestStop(double t);
+  /// Commanded walking velocity for requests (vx, vy m/s, yaw rate rad/s).
+  void SetWalkCommand(const Eigen::Vector3d& command) { command_ = command; }
+
+  /// True when the planner should be asked now (once per single support, DESIGN.md; and
+  /// periodically while standing with a non-zero walk command).
+  bool FootstepRequestNeeded(double t) const;
+  /// Builds the request and marks it sent.
+  FootstepRequestInfo MakeFootstepRequest(double t);
+
+  /// Back to uninitialised (after a fall, a fault, or a robot reset).
+  void Reset();
+
+  const ControllerSignals& signals() const { return signals_; }
+  WalkingState state() const { return machine_.state(); }
+  const char* state_reason() const { return machine_.reason(); }
+  const StepDataBuffer& buffer() const { return buffer_; }
+  const WalkingControllerOptions& options() const { return options_; }
+  const std::vector<std::string>& warnings() const { return stabiliser_.warnings(); }
+  std::uint32_t plans_accepted() const { return plans_accepted_; }
+  std::uint32_t plans_rejected() const { return plans_rejected_; }
+  const char* last_rejection() const { return last_rejection_.reason; }
+  const PreviewController& preview() const { return preview_; }
+
+ private:
+  void Initialise(const SensorInput& in, double t);
+  ChangeResult AfterChange(const ChangeResult& r, double t);
+  void RetargetSwingIfNeeded(double t);
+  JointTargets Hold(TickStatus status) const;
+
+  WalkingControllerOptions options_;
+  StepDataBuffer buffer_;
+  PreviewController preview_;
+  SwingTrajectory swing_;
+  Stabiliser stabiliser_;
+  StateEstimator estimator_;
+  CenterOfMassModel com_model_;
+  WalkingStateMachine machine_;
+
+  bool initialised_ = false;
+  double dt_ = 0.002;
+  std::vector<double> ref_x_, ref_y_, ref_z_;  // preview window, sized once
+  Quintic height_;                              // CoM height above the support, s -> m
+  bool swing_active_ = false;
+  Side swing_side_ = Side::kLeft;
+  Eigen::Vector3d pelvis_ = Eigen::Vector3d::Zero();
+  JointTargets last_;
+  bool has_last_ = false;
+  int ik_unreachable_ticks_ = 0, bad_input_ticks_ = 0;
+  double last_plan_time_ = 0.0;
+  double last_tick_time_ = 0.0;
+  Eigen::Vector3d command_ = Eigen::Vector3d::Zero();
+  // Footstep requests.
+  bool requested_this_swing_ = false;
+  double last_request_time_ = -1e9;
+  double unanswered_since_ = -1.0;  // first request since the last accepted plan, -1 if none
+  std::uint32_t next_seq_ = 1;
+  struct RequestRecord {
+    std::uint32_t seq = 0;
+    FootPose stance;
+    int completed = -1;
+  };
+  std::array<RequestRecord, 8> requests_{};
+  std::uint32_t plans_accepted_ = 0, plans_rejected_ = 0;
+  ChangeResult last_rejection_;
+  ControllerSignals signals_;
+};
+
+}  // namespace footfall::control

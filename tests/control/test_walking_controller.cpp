@@ -1,0 +1,342 @@
+// The walking controller closed around a fake LIPM robot (fake_lipm_robot.hpp): perfect
+// servos, F/T from the cart-table ZMP of the CoM the joints produce. No MuJoCo.
+#include "footfall/control/walking_controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <cstdio>
+#include <functional>
+#include <new>
+#include <string>
+
+#include "fake_lipm_robot.hpp"
+#include "walk_plans.hpp"
+
+// Counting allocator: Tick() must not allocate.
+static std::atomic<bool> g_count_allocs{false};
+static std::atomic<long> g_allocs{0};
+void* operator new(std::size_t n) {
+  if (g_count_allocs) ++g_allocs;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace footfall::control {
+namespace {
+
+using testing::FakeLipmRobot;
+using testing::StraightWalk;
+
+struct Loop {
+  explicit Loop(WalkingControllerOptions o = Options()) : controller(o) {}
+  static WalkingControllerOptions Options() {
+    WalkingControllerOptions o;
+    o.planner_timeout_s = 0.0;  // the tests hand over whole plans
+    return o;
+  }
+  // Runs until t_end; `each(t)` runs before every tick.
+  void RunUntil(double t_end, const std::function<void(double)>& each = {}) {
+    while (t < t_end - 1e-9) {
+      if (each) each(t);
+      const JointTargets out = controller.Tick(robot.Read(), t);
+      last = out;
+      if (out.status != TickStatus::kOk) ++not_ok;
+      const ControllerSignals& s = controller.signals();
+      bool support[2] = {true, true};
+      if (s.swinging) support[Index(s.swing_side)] = false;
+      FootPose soles[2] = {controller.buffer().foot(Side::kLeft), controller.buffer().foot(Side::kRight)};
+      robot.Apply(out, support, soles);
+      t += dt;
+    }
+  }
+  WalkingController controller;
+  FakeLipmRobot robot;
+  JointTargets last;
+  double t = 0.0, dt = 0.002;
+  int not_ok = 0;
+};
+
+TEST(WalkingController, StandsStillFromTheStandingPose) {
+  Loop loop;
+  loop.RunUntil(3.0);
+  EXPECT_EQ(loop.not_ok, 0);
+  EXPECT_EQ(loop.controller.state(), WalkingState::kStanding);
+  const ControllerSignals& s = loop.controller.signals();
+  EXPECT_NEAR(s.com.x(), 0.0, 2e-3);
+  EXPECT_NEAR(s.com.y(), 0.0, 1e-6);
+  EXPECT_NEAR(s.com.z(), 0.70, 1e-3);  // settled to the LIPM height
+  EXPECT_NEAR(s.zmp.x(), 0.0, 2e-3);
+}
+
+TEST(WalkingController, ZmpTracksItsReferenceWithin1cm) {
+  Loop loop;
+  loop.RunUntil(1.0);
+  const auto plan = StraightWalk(10, 0.21);  // 0.3 m/s
+  ASSERT_TRUE(loop.controller.SetPlan(plan, loop.t));
+  double worst = 0.0, worst_model = 0.0;
+  Eigen::Vector2d prev_ref = loop.controller.signals().zmp_ref;
+  loop.RunUntil(10.0, [&](double) {
+    const ControllerSignals& s = loop.controller.signals();
+    // The plant's ZMP this tick answers the reference of the previous tick.
+    worst = std::max(worst, (loop.robot.zmp() - prev_ref).norm());
+    worst_model = std::max(worst_model, (s.zmp_model - s.zmp_ref).norm());
+    prev_ref = s.zmp_ref;
+  });
+  EXPECT_EQ(loop.not_ok, 0);
+  EXPECT_EQ(loop.controller.buffer().completed_steps(), 10);
+  EXPECT_EQ(loop.controller.state(), WalkingState::kStanding);
+  EXPECT_LT(worst, 0.01) << "plant ZMP vs reference";
+  EXPECT_LT(worst_model, 0.01) << "cart-table ZMP vs reference";
+  EXPECT_NEAR(loop.controller.signals().com.x(), 9 * 0.21, 0.01);
+}
+
+// Largest tick-to-tick change of position and of velocity of a sampled signal.
+struct Jumps {
+  double dp = 0.0, dv = 0.0;  // m per tick; (m/s) per tick
+};
+Jumps MaxJumps(const std::vector<Eigen::Vector3d>& p, double dt) {
+  Jumps j;
+  for (std::size_t k = 2; k < p.size(); ++k) {
+    j.dp = std::max(j.dp, (p[k] - p[k - 1]).norm());
+    j.dv = std::max(j.dv, ((p[k] - p[k - 1]) - (p[k - 1] - p[k - 2])).norm() / dt);
+  }
+  return j;
+}
+
+// The test: a landing target moved 8 cm mid-swing keeps CoM, ZMP and swing foot
+// continuous. Compared against the same walk without the change, over the 0.2 s around it.
+TEST(WalkingController, LandingMoved8cmMidSwingKeepsEverythingContinuous) {
+  struct Run {
+    std::vector<Eigen::Vector3d> com, zmp, swing;
+    double t_change = 0.0, landed_x = 0.0;
+  };
+  auto run = [](bool retarget, double t_window) {
+    Run r;
+    Loop loop;
+    loop.RunUntil(1.0);
+    const auto plan = StraightWalk(8, 0.21);
+    EXPECT_TRUE(loop.controller.SetPlan(plan, loop.t));
+    bool done = false;
+    loop.RunUntil(9.0, [&](double t) {
+      const ControllerSignals& s = loop.controller.signals();
+      // Third step (left foot), 40% into its swing: move the landing 8 cm forward.
+      if (!done && s.completed_steps == 2 && s.swinging &&
+          t - loop.controller.buffer().step_start_time(0) >= 0.2) {
+        done = true;
+        r.t_change = t;
+        if (retarget) {
+          Footstep step = loop.controller.buffer().step(0);
+          step.pose.position.x() += 0.08;
+          const ChangeResult c = loop.controller.ModifyStep(0, step, t);
+          EXPECT_TRUE(c) << c.reason;
+        }
+      }
+      if (s.completed_steps == 3 && r.landed_x == 0.0) r.landed_x = loop.controller.buffer().foot(Side::kLeft).position.x();
+      const double centre = t_window > 0 ? t_window : r.t_change;
+      if (done && std::abs(t - centre) < 0.1 + 1e-9 && t >= centre - 0.1) {
+        r.com.push_back(s.com_cmd);
+        r.zmp.push_back(Eigen::Vector3d(loop.robot.zmp().x(), loop.robot.zmp().y(), 0.0));
+        r.swing.push_back(s.swing.position);
+      }
+    });
+    EXPECT_EQ(loop.not_ok, 0);
+    EXPECT_EQ(loop.controller.buffer().completed_steps(), 8);
+    EXPECT_EQ(loop.controller.state(), WalkingState::kStanding);
+    return r;
+  };
+  const Run moved = run(true, -1.0);
+  const Run plain = run(false, moved.t_change);
+  ASSERT_GT(moved.t_change, 0.0);
+  EXPECT_NEAR(moved.landed_x, 3 * 0.21 + 0.08, 1e-9);
+  EXPECT_NEAR(plain.landed_x, 3 * 0.21, 1e-9);
+  const double dt = 0.002;
+  const Jumps com_m = MaxJumps(moved.com, dt), com_p = MaxJumps(plain.com, dt);
+  const Jumps zmp_m = MaxJumps(moved.zmp, dt), zmp_p = MaxJumps(plain.zmp, dt);
+  const Jumps sw_m = MaxJumps(moved.swing, dt), sw_p = MaxJumps(plain.swing, dt);
+  std::printf("per tick, moved (plain): CoM dp %.2e (%.2e) dv %.2e (%.2e); ZMP dp %.2e (%.2e)"
+              " dv %.2e (%.2e); swing dp %.2e (%.2e) dv %.2e (%.2e)\n",
+              com_m.dp, com_p.dp, com_m.dv, com_p.dv, zmp_m.dp, zmp_p.dp, zmp_m.dv, zmp_p.dv,
+              sw_m.dp, sw_p.dp, sw_m.dv, sw_p.dv);
+  // CoM: no jump in position (< 1.5 mm a tick = walking speed) or velocity (< 0.01 m/s a tick).
+  EXPECT_LT(com_m.dp, 1.5e-3);
+  EXPECT_LT(com_m.dv, 0.01);
+  // ZMP: moves less than 1 cm a tick (an 8 cm jump would show as 8 cm).
+  EXPECT_LT(zmp_m.dp, 0.01);
+  // Swing foot: position steps stay walking-sized, velocity changes < 0.05 m/s a tick.
+  EXPECT_LT(sw_m.dp, 1.5 * sw_p.dp + 1e-4);
+  EXPECT_LT(sw_m.dv, 0.05);
+}
+
+TEST(WalkingController, OutOfBoundsChangeRefusedWhileWalkingOn) {
+  Loop loop;
+  loop.RunUntil(1.0);
+  const auto plan = StraightWalk(6, 0.21);
+  ASSERT_TRUE(loop.controller.SetPlan(plan, loop.t));
+  bool tried = false;
+  std::string reason;
+  loop.RunUntil(7.0, [&](double t) {
+    const ControllerSignals& s = loop.controller.signals();
+    if (!tried && s.completed_steps == 1 && s.swinging) {
+      Footstep step = loop.controller.buffer().step(0);
+      step.pose.position.x() += 0.55;
+      const ChangeResult r = loop.controller.ModifyStep(0, step, t);
+      EXPECT_FALSE(r);
+      reason = r.reason;
+      tried = true;
+    }
+  });
+  EXPECT_TRUE(tried);
+  EXPECT_FALSE(reason.empty());
+  EXPECT_EQ(loop.controller.plans_rejected(), 1u);
+  EXPECT_STREQ(loop.controller.last_rejection(), reason.c_str());
+  EXPECT_EQ(loop.not_ok, 0);
+  EXPECT_EQ(loop.controller.buffer().completed_steps(), 6);  // walked on, on the old plan
+}
+
+TEST(WalkingController, StopsOnRequestInDoubleSupport) {
+  Loop loop;
+  loop.RunUntil(1.0);
+  const auto plan = StraightWalk(12, 0.21);
+  ASSERT_TRUE(loop.controller.SetPlan(plan, loop.t));
+  bool stopped = false;
+  WalkingState seen_stopping = WalkingState::kWalking;
+  loop.RunUntil(8.0, [&](double t) {
+    if (!stopped && loop.controller.signals().completed_steps == 3 && loop.controller.signals().swinging) {
+      loop.controller.RequestStop(t);
+      stopped = true;
+    }
+    if (loop.controller.state() == WalkingState::kStopping) seen_stopping = WalkingState::kStopping;
+  });
+  EXPECT_EQ(seen_stopping, WalkingState::kStopping);
+  EXPECT_EQ(loop.controller.state(), WalkingState::kStanding);
+  EXPECT_EQ(loop.controller.buffer().completed_steps(), 4);  // the swinging step finished
+  EXPECT_EQ(loop.not_ok, 0);
+  const ControllerSignals& s = loop.controller.signals();
+  EXPECT_FALSE(s.swinging);
+}
+
+TEST(WalkingController, PlannerSilentPastTimeoutStops) {
+  WalkingControllerOptions o;
+  o.planner_timeout_s = 1.0;
+  Loop loop(o);
+  loop.RunUntil(0.5);
+  const auto plan = StraightWalk(12, 0.21);
+  ASSERT_TRUE(loop.controller.SetPlan(plan, loop.t));
+  int requests = 0;
+  bool saw_stopping = false;
+  loop.RunUntil(8.0, [&](double t) {  // requests go out; nobody answers
+    if (loop.controller.FootstepRequestNeeded(t)) {
+      loop.controller.MakeFootstepRequest(t);
+      ++requests;
+    }
+    saw_stopping |= loop.controller.state() == WalkingState::kStopping;
+  });
+  EXPECT_TRUE(saw_stopping);
+  EXPECT_EQ(loop.controller.state(), WalkingState::kStanding);
+  // First request 5% into the first swing; 1 s later the second swing is under way and
+  // is finished, then the robot stops.
+  EXPECT_EQ(loop.controller.buffer().completed_steps(), 2);
+  EXPECT_EQ(requests, 2);
+  EXPECT_EQ(loop.not_ok, 0);
+}
+
+TEST(WalkingController, RequestsOncePerSingleSupportAndTakesStanceRelativePlans) {
+  WalkingControllerOptions o;
+  o.planner_timeout_s = 1.0;
+  Loop loop(o);
+  loop.controller.SetWalkCommand(Eigen::Vector3d(0.3, 0, 0));
+  int requests = 0, accepted = 0;
+  // A fake planner: answers each request with 3 steps of 0.21 m relative to the stance sole.
+  loop.RunUntil(8.0, [&](double t) {
+    if (!loop.controller.FootstepRequestNeeded(t)) return;
+    const FootstepRequestInfo req = loop.controller.MakeFootstepRequest(t);
+    ++requests;
+    EXPECT_FALSE(loop.controller.FootstepRequestNeeded(t));
+    Footstep steps[3];
+    Side side = req.swinging ? req.swing_target.side : Other(req.stance.side);
+    for (int i = 0; i < 3; ++i) {
+      steps[i].side = side;
+      const double offset_y = (req.stance.side == Side::kLeft) ? (i % 2 == 0 ? -0.2 : 0.0)
+                                                               : (i % 2 == 0 ? 0.2 : 0.0);
+      steps[i].pose.position = Eigen::Vector3d(0.21 * (i + 1), offset_y, 0.0);
+      side = Other(side);
+    }
+    const ChangeResult r = loop.controller.SetPlanFromRequest(req.seq, steps, 3, t);
+    EXPECT_TRUE(r) << r.reason;
+    accepted += r.accepted;
+  });
+  const int steps = loop.controller.buffer().completed_steps();
+  EXPECT_GE(steps, 8);
+  EXPECT_EQ(loop.not_ok, 0);
+  // One request while standing, then one per single support.
+  EXPECT_GE(requests, steps);
+  EXPECT_LE(requests, steps + 2);
+  EXPECT_EQ(accepted, requests);
+  // A plan for an unknown request is refused.
+  Footstep s;
+  EXPECT_FALSE(loop.controller.SetPlanFromRequest(99999, &s, 1, loop.t));
+}
+
+TEST(WalkingController, TickDoesNotAllocate) {
+  Loop loop;
+  loop.RunUntil(0.5);
+  const auto plan = StraightWalk(4, 0.21);
+  ASSERT_TRUE(loop.controller.SetPlan(plan, loop.t));
+  SensorInput in = loop.robot.Read();
+  g_allocs = 0;
+  g_count_allocs = true;
+  for (int k = 0; k < 1500; ++k) {
+    const JointTargets out = loop.controller.Tick(in, loop.t);
+    loop.t += loop.dt;
+    (void)out;
+    if (k == 400) {  // a mid-swing change inside the loop does not allocate either
+      Footstep step = loop.controller.buffer().step(0);
+      step.pose.position.x() += 0.02;
+      (void)loop.controller.ModifyStep(0, step, loop.t);
+    }
+  }
+  g_count_allocs = false;
+  EXPECT_EQ(g_allocs.load(), 0);
+}
+
+TEST(WalkingController, BadInputHoldsThenFaults) {
+  Loop loop;
+  loop.RunUntil(0.2);
+  SensorInput in = loop.robot.Read();
+  in.q[2] = std::nan("");
+  JointTargets out = loop.controller.Tick(in, loop.t);
+  EXPECT_EQ(out.status, TickStatus::kBadInput);
+  EXPECT_EQ(out.position, loop.last.position);
+  for (int k = 0; k < 10; ++k) out = loop.controller.Tick(in, loop.t);
+  EXPECT_EQ(out.status, TickStatus::kFault);
+  EXPECT_EQ(loop.controller.state(), WalkingState::kFault);
+}
+
+TEST(WalkingController, TiltBeyondBoundIsAFall) {
+  Loop loop;
+  loop.RunUntil(0.2);
+  SensorInput in = loop.robot.Read();
+  in.imu_orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.8, Eigen::Vector3d::UnitX()));
+  const JointTargets out = loop.controller.Tick(in, loop.t);
+  EXPECT_EQ(out.status, TickStatus::kFallen);
+  EXPECT_EQ(loop.controller.state(), WalkingState::kFallen);
+  EXPECT_STREQ(loop.controller.state_reason(), "pelvis tilt beyond max_tilt_rad");
+}
+
+TEST(WalkingController, RejectsBadOptionsNamingTheField) {
+  WalkingControllerOptions o;
+  o.request_phase = 2.0;
+  try {
+    WalkingController c(o);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("request_phase"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace footfall::control
