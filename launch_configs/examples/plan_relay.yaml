@@ -4,7 +4,7 @@
 launch:
   - dds: {domain_id: 0, transports: [shm, udpv4], discovery: {mode: multicast}}
   - node_container:
-      name: planner_host
+      name: vision_host
       executor: {threads: 2}
       composable_node:
         - pkg: footfall_test_components
@@ -14,7 +14,7 @@ launch:
             - {name: count, value: 100}
             - {name: period_s, value: 0.02}
   - node_container:
-      name: controller_host
+      name: motion_host
       composable_node:
         - pkg: footfall_test_components
           plugin: footfall::test::PlanListener
