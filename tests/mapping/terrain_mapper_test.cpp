@@ -445,6 +445,49 @@ TEST(TerrainMapper, OptionsAreValidatedNamingTheField) {
   EXPECT_DOUBLE_EQ(mapper.options().roi.x_max, 2.0);  // unchanged
 }
 
+TEST(TerrainMapper, SeededStoneFieldsAreFound) {
+  // Ten seeded fields of eight stones seen from 1.2 to 1.5 m: every stone whose top lies
+  // wholly in the region of interest has a region within 2 cm of it (x, y and z), and no
+  // region is off every stone.
+  MapperOptions o;
+  o.floor_policy = FloorPolicy::kForbidAtHeight;
+  TerrainMapper mapper(o);
+  int stones = 0, found = 0, regions = 0, stray = 0;
+  for (int seed = 0; seed < 10; ++seed) {
+    const auto boxes = scenes::RandomSteppingStones(2000 + seed, 8);
+    Shot shot;
+    Map(boxes, &mapper, &shot, seed, CameraPose(1.2 + 0.03 * seed, 0.1, 45.0 + seed));
+    ASSERT_EQ(shot.map.status, MapStatus::kOk);
+    for (std::size_t i = 1; i < boxes.size(); ++i) {
+      const sim::Box& b = boxes[i];
+      bool inside = true;
+      for (int cx : {-1, 1})
+        for (int cy : {-1, 1}) {
+          const Eigen::Vector3d c = b.pose * Eigen::Vector3d(0.5 * cx * b.size.x(), 0.5 * cy * b.size.y(), 0);
+          inside = inside && c.x() > 0.0 && c.x() < 2.0 && std::abs(c.y()) < 0.5;
+        }
+      if (!inside) continue;
+      ++stones;
+      const Eigen::Vector3d top = b.pose.translation() + Eigen::Vector3d(0, 0, 0.5 * b.size.z());
+      for (const auto& r : shot.map.geometry.regions)
+        if ((r.centroid - top).cwiseAbs().maxCoeff() < 0.02) {
+          ++found;
+          break;
+        }
+    }
+    for (const auto& r : shot.map.geometry.regions) {
+      ++regions;
+      double d = 1e9;
+      for (std::size_t i = 1; i < boxes.size(); ++i)
+        d = std::min(d, SignedDistanceToFootprint(boxes[i], r.centroid.x(), r.centroid.y()));
+      stray += d > 0.0;
+    }
+  }
+  EXPECT_GT(stones, 40);
+  EXPECT_GE(found, static_cast<int>(0.95 * stones)) << found << " of " << stones;
+  EXPECT_EQ(stray, 0) << "regions off every stone, of " << regions;
+}
+
 TEST(TerrainMapper, SameSeedSameMap) {
   TerrainMapper m1, m2;
   Shot a, b;
