@@ -17,7 +17,9 @@ StabiliserInput DoubleSupportAtRest() {
 }
 
 TEST(Stabiliser, DcmFeedbackPullsTheCommandedComBack) {
-  Stabiliser s;  // k = 0.5 (SIM-NOTES)
+  StabiliserOptions o;
+  o.dcm_com_gain = 0.5;  // SIM-NOTES' gain
+  Stabiliser s(o);
   StabiliserInput in = DoubleSupportAtRest();
   s.Update(in, 0.002);                      // at rest: nothing to correct
   in.com_vel = Eigen::Vector3d(0.1, 0, 0);  // falling forward: xi ahead of its reference
@@ -33,7 +35,9 @@ TEST(Stabiliser, DcmFeedbackPullsTheCommandedComBack) {
 // persistent deviation d must be met with SIM-NOTES' steady state -k/(1+k) d.
 TEST(Stabiliser, DcmFeedbackOnAServoedPlantIsStableAndMatchesSimNotes) {
   for (double d : {0.0, 0.01}) {
-    Stabiliser s;
+    StabiliserOptions o;
+    o.dcm_com_gain = 0.5;
+    Stabiliser s(o);
     StabiliserInput in = DoubleSupportAtRest();
     Eigen::Vector3d last_cmd = in.com, last_meas = in.com, vel = Eigen::Vector3d::Zero();
     const double a = 1.0 - std::exp(-2.0 * M_PI * 20.0 * 0.002);
@@ -90,9 +94,7 @@ TEST(Stabiliser, ForceDistributionLengthensTheUnderloadedLeg) {
 }
 
 TEST(Stabiliser, AnkleComplianceFollowsTheTorqueError) {
-  StabiliserOptions o;
-  o.ankle_admittance = 0.01;
-  Stabiliser s(o);
+  Stabiliser s;  // ankle_admittance 0.01 rad/(N m s) by default
   StabiliserInput in = DoubleSupportAtRest();
   in.wrench[0].torque.y() = 5.0;  // CoP behind the sole centre on the left foot
   StabiliserOutput out;

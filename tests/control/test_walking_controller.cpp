@@ -36,6 +36,11 @@ struct Loop {
   static WalkingControllerOptions Options() {
     WalkingControllerOptions o;
     o.planner_timeout_s = 0.0;  // the tests hand over whole plans
+    // The fake's contacts are rigid: its wrenches do not answer ankle angles or leg
+    // lengths, so the contact force controllers (tested on their own and in MuJoCo) would
+    // only wind up to their limits here.
+    o.stabiliser.ankle_admittance = 0.0;
+    o.stabiliser.force_admittance = 0.0;
     return o;
   }
   // Runs until t_end; `each(t)` runs before every tick.
@@ -220,7 +225,7 @@ TEST(WalkingController, StopsOnRequestInDoubleSupport) {
 }
 
 TEST(WalkingController, PlannerSilentPastTimeoutStops) {
-  WalkingControllerOptions o;
+  WalkingControllerOptions o = Loop::Options();
   o.planner_timeout_s = 1.0;
   Loop loop(o);
   loop.RunUntil(0.5);
@@ -245,7 +250,7 @@ TEST(WalkingController, PlannerSilentPastTimeoutStops) {
 }
 
 TEST(WalkingController, RequestsOncePerSingleSupportAndTakesStanceRelativePlans) {
-  WalkingControllerOptions o;
+  WalkingControllerOptions o = Loop::Options();
   o.planner_timeout_s = 1.0;
   Loop loop(o);
   loop.controller.SetWalkCommand(Eigen::Vector3d(0.3, 0, 0));

@@ -12,15 +12,18 @@
 namespace footfall::control {
 
 /// Gains and limits. Out-of-range values are clamped by the Stabiliser with a warning.
-/// Defaults: the DCM gain is SIM-NOTES' (k = 0.5 held stepping stones and 8 cm retargets);
-/// the rest were set on the MuJoCo biped (docs/control.md).
+/// Defaults were set on the MuJoCo biped (docs/control.md, "Tuning"): with this law k = 0.1
+/// to 0.3 walk and take 8 cm retargets, 0.5 rocks heel-to-toe while standing; the ankle
+/// admittance halves the standing tilt and cuts the x ZMP error; the force admittance cuts
+/// the y ZMP error; vibration damping from the IMU destabilised the (structurally rigid)
+/// model with either sign and is off.
 struct StabiliserOptions {
   double com_height = 0.70;    ///< z_c of the LIPM, m (omega = sqrt(g / z_c))
   double velocity_cutoff_hz = 20.0;  ///< must equal the estimator's CoM velocity low-pass, Hz
   double gravity = 9.81;       ///< m/s^2
   double mass = 35.2;          ///< total mass, kg (foot force references)
   /// DCM feedback into the commanded CoM, c_cmd = c_ref + k (xi_ref - xi_meas). [0, 2].
-  double dcm_com_gain = 0.5;
+  double dcm_com_gain = 0.2;
   /// Compensated ZMP, p_c = p_ref + k_zmp (xi_meas - xi_ref) (capture-point feedback,
   /// Englsberger 2015 Eq. 29 with k_zmp = 1 + k_xi / omega). [1, 6].
   double dcm_zmp_gain = 2.0;
@@ -31,12 +34,12 @@ struct StabiliserOptions {
   double damping_rate_gain = 0.0;
   /// Ankle torque control (damping-control form, Kajita 2010 Eq. 25):
   /// dtheta/dt = K_a (tau_meas - tau_des) - theta / T_a. K_a [0, 0.05] rad/(N m s).
-  double ankle_admittance = 0.0;
+  double ankle_admittance = 0.01;
   double ankle_recovery_s = 0.5;      ///< T_a, s. [0.05, 10]
   double max_ankle_offset_rad = 0.1;  ///< |theta| limit, rad. [0, 0.3]
   /// Foot force distribution by leg-length control (Kajita 2010 Eq. 27):
   /// dz'/dt = K_z ((f_L* - f_R*) - (f_L - f_R)) - dz / T_z. K_z [0, 0.002] m/(N s).
-  double force_admittance = 0.0;
+  double force_admittance = 0.0005;
   double force_recovery_s = 0.2;      ///< T_z, s. [0.02, 10]
   double max_leg_offset_m = 0.03;     ///< |dz| limit, m. [0, 0.1]
   double foot_length = 0.22;          ///< support polygon for clamping p_c, m
