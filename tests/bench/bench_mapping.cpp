@@ -126,7 +126,7 @@ void AddStages(bench::BenchReport* r, const std::string& prefix, const StageSamp
   r->Add(prefix + ".segmentation", s.seg, "ms", "RANSAC planes one after another");
   r->Add(prefix + ".region_split", s.split, "ms", "one region per stone (+ tilt filter)");
   if (!s.grid.empty()) r->Add(prefix + ".map_build", s.grid, "ms", "TerrainGrid + PlanarRegions");
-  r->Add(prefix + ".octree", s.octree, "ms", "OcTree updateNode (+ writeBinaryData)");
+  r->Add(prefix + ".octree", s.octree, "ms", "octomap: ours OctreeBuilder::Encode bytes; reference updateNode tree");
   r->Add(prefix + ".total", s.total, "ms", setting);
   r->Add(prefix + ".total_cpu", s.cpu_total, "ms", "thread CPU time of the whole frame");
   r->Add(prefix + ".regions", s.regions, "count", "regions per frame");

@@ -304,6 +304,13 @@ TEST(TerrainMapper, OctomapSerialisationRoundTrips) {
   EXPECT_DOUBLE_EQ(shot.map.octomap_resolution, 0.01);
   const octomap::OcTree& tree = mapper.octree();
   EXPECT_GT(tree.getNumLeafNodes(), 1000u);
+  {  // The bytes are OctoMap's own stream of the traversable points.
+    OctreeBuilder ref;
+    std::vector<std::int8_t> bytes;
+    ref.Build(shot.map.traversable_points, shot.map.octomap_resolution);
+    ref.Serialize(&bytes);
+    EXPECT_EQ(bytes, shot.map.octomap_data);
+  }
   auto back = OctreeBuilder::Deserialize(shot.map.octomap_data, shot.map.octomap_resolution);
   EXPECT_EQ(back->getNumLeafNodes(), tree.getNumLeafNodes());
   EXPECT_EQ(back->size(), tree.size());

@@ -2,6 +2,7 @@
 
 #include <octomap/OcTree.h>
 
+#include <algorithm>
 #include <chrono>
 #include <sstream>
 #include <stdexcept>
@@ -63,7 +64,18 @@ struct TerrainMapper::Impl {
   std::vector<RegionCandidate> candidates;
   TerrainGridBuilder grid_builder;
   OctreeBuilder octree;
+  PointSet traversable;      // the last frame's, for the tree built on demand
+  bool tree_current = false;  // octree's tree holds `traversable`
   std::uint32_t frame_seq = 0;
+
+  // The last frame's OcTree, built from `traversable` when first asked for.
+  OctreeBuilder& Tree() {
+    if (!tree_current) {
+      octree.Build(traversable, options.voxel_size_m);
+      tree_current = true;
+    }
+    return octree;
+  }
 };
 
 TerrainMapper::TerrainMapper(const MapperOptions& options) : impl_(std::make_unique<Impl>()) {
@@ -78,9 +90,9 @@ void TerrainMapper::SetOptions(const MapperOptions& options) {
 }
 
 const MapperOptions& TerrainMapper::options() const { return impl_->options; }
-const octomap::OcTree& TerrainMapper::octree() const { return impl_->octree.tree(); }
+const octomap::OcTree& TerrainMapper::octree() const { return impl_->Tree().tree(); }
 bool TerrainMapper::WriteOctreeFile(const std::string& path) const {
-  return impl_->octree.WriteFile(path);
+  return impl_->Tree().WriteFile(path);
 }
 
 void TerrainMapper::Process(const DepthFrame& frame, const Eigen::Isometry3d& base_T_optical,
@@ -96,6 +108,8 @@ void TerrainMapper::Process(const DepthFrame& frame, const Eigen::Isometry3d& ba
   terrain::SteppableGeometry& geo = out->geometry;
   geo.stamp_s = frame.stamp_s;
   out->traversable_points.size = 0;
+  m.traversable.size = 0;
+  m.tree_current = false;
 
   // Every early exit leaves an empty geometry, an empty tree and the reason.
   auto finish_empty = [&](MapStatus status, const std::string& why) {
@@ -105,11 +119,8 @@ void TerrainMapper::Process(const DepthFrame& frame, const Eigen::Isometry3d& ba
     geo.regions.clear();
     geo.grid.Reset(o.roi.x_min, o.roi.y_min, o.voxel_size_m, 0, 0);
     out->traversable_points.size = 0;
-    m.octree.Build(PointSet{}, o.voxel_size_m);
-    if (o.build_octree)
-      m.octree.Serialize(&out->octomap_data);
-    else
-      out->octomap_data.clear();
+    m.traversable.size = 0;
+    out->octomap_data.clear();  // an empty tree's stream has no bytes
     out->times.total_us = NowUs() - t_start;
   };
 
@@ -171,14 +182,12 @@ void TerrainMapper::Process(const DepthFrame& frame, const Eigen::Isometry3d& ba
 
   t = NowUs();
   GridBuildStats gs;
-  m.grid_builder.Build(m.voxels, m.planes, m.candidates, o, &geo,
-                       o.keep_traversable_points || o.build_octree ? &out->traversable_points : nullptr,
-                       &gs);
+  m.grid_builder.Build(m.voxels, m.planes, m.candidates, o, &geo, &m.traversable, &gs);
   out->times.grid_build_us = NowUs() - t;
   out->counts.rejected_small += gs.too_small;
   out->counts.rejected_narrow = gs.too_narrow;
   out->counts.forbidden = gs.forbidden;
-  out->counts.traversable_points = out->traversable_points.size;
+  out->counts.traversable_points = m.traversable.size;
   if (geo.regions.empty()) {
     std::ostringstream s;
     s << "no steppable region: " << m.planes.size() << " planes, " << split.components
@@ -189,14 +198,19 @@ void TerrainMapper::Process(const DepthFrame& frame, const Eigen::Isometry3d& ba
   }
 
   t = NowUs();
-  if (o.build_octree) {
-    m.octree.Build(out->traversable_points, o.voxel_size_m);
-    m.octree.Serialize(&out->octomap_data);
-  } else {
+  if (o.build_octree)
+    m.octree.Encode(m.traversable, o.voxel_size_m, &out->octomap_data);
+  else
     out->octomap_data.clear();
-  }
   out->times.octree_us = NowUs() - t;
-  if (!o.keep_traversable_points) out->traversable_points.size = 0;
+  if (o.keep_traversable_points) {
+    PointSet& tp = out->traversable_points;
+    tp.Reserve(m.traversable.size);
+    std::copy_n(m.traversable.x.begin(), m.traversable.size, tp.x.begin());
+    std::copy_n(m.traversable.y.begin(), m.traversable.size, tp.y.begin());
+    std::copy_n(m.traversable.z.begin(), m.traversable.size, tp.z.begin());
+    tp.size = m.traversable.size;
+  }
 
   out->status = MapStatus::kOk;
   out->empty_reason.clear();

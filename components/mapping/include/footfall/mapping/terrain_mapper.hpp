@@ -45,7 +45,7 @@ struct StageTimes {
   double segmentation_us = 0;  ///< RANSAC planes
   double region_split_us = 0;  ///< connected pieces, tilt filter
   double grid_build_us = 0;    ///< TerrainGrid, PlanarRegions, traversable points
-  double octree_us = 0;        ///< OcTree build and its binary serialisation
+  double octree_us = 0;        ///< the OcTree's binary stream (OctreeBuilder::Encode)
   double total_us = 0;
 };
 
@@ -99,7 +99,8 @@ class TerrainMapper {
   /// the previous frame's map. Reuse `out` across frames to reuse its memory.
   void Process(const DepthFrame& frame, const Eigen::Isometry3d& base_T_optical, TerrainMap* out);
 
-  /// The last frame's OcTree (empty after a bad frame).
+  /// The last frame's OcTree (empty after a bad frame), built from the traversable
+  /// voxels on the first call after a frame (octomap_data does not need it).
   const octomap::OcTree& octree() const;
   /// Writes the last frame's OcTree as a .bt file; false if it cannot be written.
   bool WriteOctreeFile(const std::string& path) const;
