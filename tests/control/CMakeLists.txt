@@ -8,3 +8,10 @@ footfall_add_gtest(NAME control_unit_tests
 footfall_add_gtest(NAME control_walking_controller_tests
   SOURCES test_walking_controller.cpp
   LIBS footfall_control)
+# On the MuJoCo biped (needs the sim core).
+if(FOOTFALL_WITH_SIM AND TARGET footfall_sim)
+  footfall_add_gtest(NAME control_sim_tests
+    SOURCES test_walking_controller_sim.cpp
+    LIBS footfall_control footfall_sim
+    TIMEOUT 180)
+endif()

@@ -162,6 +162,21 @@ ChangeResult StepDataBuffer::Validate(const Footstep* steps, int count, double t
   const bool active = swinging(t_now);
   if (active && count == 0)
     return ChangeResult::Refuse("the swinging %s step cannot be removed mid-swing", Name(steps_[0].side));
+  if (active && steps[0].side == steps_[0].side) {
+    // The paper's mid-swing bound: a landing may move only so far, and only while enough
+    // swing time is left to get there.
+    const double moved = (steps[0].pose.position - steps_[0].pose.position).norm();
+    const double moved_yaw = std::abs(WrapAngle(steps[0].pose.yaw - steps_[0].pose.yaw));
+    if (moved > o.max_landing_change_m)
+      return ChangeResult::Refuse("landing change of %.3f m mid-swing exceeds max_landing_change_m %.3f",
+                                  moved, o.max_landing_change_m);
+    const double left = step_landing_time(0) - t_now;
+    if ((moved > 1e-9 || moved_yaw > 1e-9 ||
+         std::abs(steps[0].swing_height - steps_[0].swing_height) > 1e-9) &&
+        left < o.min_swing_time_left_s)
+      return ChangeResult::Refuse("landing change with %.3f s of swing left, below min_swing_time_left_s %.3f",
+                                  left, o.min_swing_time_left_s);
+  }
   std::array<FootPose, 2> f = feet_;
   for (int k = 0; k < count; ++k) {
     const Footstep& s = steps[k];
@@ -204,21 +219,6 @@ ChangeResult StepDataBuffer::Validate(const Footstep* steps, int count, double t
       return ChangeResult::Refuse("step %d: yaw change %.3f rad beyond max_yaw_change_rad %.3f", k,
                                   WrapAngle(s.pose.yaw - stance.yaw), o.max_yaw_change_rad);
     f[Index(s.side)] = s.pose;
-  }
-  if (active) {
-    // The paper's mid-swing bound: a landing may move only so far, and only while enough
-    // swing time is left to get there.
-    const double moved = (steps[0].pose.position - steps_[0].pose.position).norm();
-    const double moved_yaw = std::abs(WrapAngle(steps[0].pose.yaw - steps_[0].pose.yaw));
-    if (moved > o.max_landing_change_m)
-      return ChangeResult::Refuse("landing change of %.3f m mid-swing exceeds max_landing_change_m %.3f",
-                                  moved, o.max_landing_change_m);
-    const double left = step_landing_time(0) - t_now;
-    if ((moved > 1e-9 || moved_yaw > 1e-9 ||
-         std::abs(steps[0].swing_height - steps_[0].swing_height) > 1e-9) &&
-        left < o.min_swing_time_left_s)
-      return ChangeResult::Refuse("landing change with %.3f s of swing left, below min_swing_time_left_s %.3f",
-                                  left, o.min_swing_time_left_s);
   }
   return ChangeResult::Accept();
 }
