@@ -189,9 +189,9 @@ TEST(TerrainMapper, WallsAndStoneSidesAreRejected) {
   std::vector<sim::Box> stones(boxes.begin(), boxes.end());
   stones.erase(stones.begin() + 6, stones.begin() + 8);  // the walls are not stones
   ExpectOnlyStoneTopsSteppable(stones, shot.map, 0.02);
-  for (double z = 0.1; z < 1.0; z += 0.1) {
-    EXPECT_FALSE(shot.map.geometry.grid.At(1.91, 0.0).steppable);
-    EXPECT_FALSE(shot.map.geometry.grid.At(1.0, 0.495).steppable);
+  for (double t = -0.45; t < 0.45; t += 0.05) {  // along both walls
+    EXPECT_FALSE(shot.map.geometry.grid.At(1.91, t).steppable) << t;
+    EXPECT_FALSE(shot.map.geometry.grid.At(1.0 + t, 0.495).steppable) << t;
   }
 }
 
@@ -199,7 +199,7 @@ TEST(TerrainMapper, AStoneMoved8cmMoves8cmInTheMap) {
   MapperOptions o;
   o.floor_policy = FloorPolicy::kForbidAtHeight;
   TerrainMapper mapper(o);
-  for (const Eigen::Vector2d by : {Eigen::Vector2d(0.08, 0.0), Eigen::Vector2d(0.0, -0.08),
+  for (const Eigen::Vector2d& by : {Eigen::Vector2d(0.08, 0.0), Eigen::Vector2d(0.0, -0.08),
                                    Eigen::Vector2d(-0.0566, 0.0566)}) {
     std::vector<sim::Box> before = kStones, after = kStones;
     after[3].pose.translation().head<2>() += by;  // "mid"

@@ -115,7 +115,7 @@ void OctreeBuilder::EncodeNode(std::size_t begin, std::size_t end, int level,
   const int shift = 3 * (kTreeDepth - 1 - level);
   const bool leaves = level == kTreeDepth - 1;
   std::size_t child_begin[9];
-  int present[8], np = 0;
+  int np = 0;
   std::uint8_t lo = 0, hi = 0;
   for (std::size_t i = begin; i < end;) {
     const int c = static_cast<int>((codes_[i] >> shift) & 7);
@@ -124,8 +124,7 @@ void OctreeBuilder::EncodeNode(std::size_t begin, std::size_t end, int level,
     // Bits 2 (c % 4) and 2 (c % 4) + 1 of byte c / 4: 11 = inner node, 01 = occupied leaf.
     const std::uint8_t bits = leaves ? 0x2 : 0x3;
     (c < 4 ? lo : hi) |= static_cast<std::uint8_t>(bits << (2 * (c % 4)));
-    child_begin[np] = i;
-    present[np++] = c;
+    child_begin[np++] = i;
     i = j;
   }
   child_begin[np] = end;
