@@ -5,7 +5,10 @@
 // time limit) finds a 4-step plan. Every returned step is checked against the ground-truth
 // boxes. Two configurations run on the same maps: Footfall's defaults, and the paper's
 // (indicator safety score of Eq. 2, uniform sampling), so the improvements are measured.
+#include <time.h>
+
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -21,8 +24,17 @@ namespace ft = footfall::planning::testing;
 
 namespace {
 
+// CPU time of this thread, us: the planner's own cost even when other processes share the
+// cores (wall time, the target, also counts preemption).
+double ThreadCpuUs() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e6 + static_cast<double>(t.tv_nsec) * 1e-3;
+}
+
 struct Outcome {
   std::vector<double> time_us;
+  std::vector<double> cpu_us;
   std::vector<double> samples;
   std::vector<double> edge_m;  // ground-truth edge distance at each chosen sole centre
   int maps = 0, feasible = 0, solved = 0, solved_ok_any = 0, wrong = 0, time_hits = 0;
@@ -32,6 +44,7 @@ fp::PlannerOptions Reference(fp::PlannerOptions o) {
   o.max_samples *= 100;
   o.max_nodes = o.max_samples + 1;
   o.time_budget_us = 1e12;
+  o.stall_samples = 0;
   return o;
 }
 
@@ -59,9 +72,11 @@ void Run(const std::vector<ft::TestScene>& scenes, bool narrow, const fp::Planne
       req.command_vx = std::cos(s.boxes[0].yaw);
       req.command_vy = std::sin(s.boxes[0].yaw);
     }
+    const double c0 = ThreadCpuUs();
     const double t0 = NowUs();
     const fp::PlanStatus st = planner.Plan(req, s.map, &r);
     const double dt = NowUs() - t0;
+    out->cpu_us.push_back(ThreadCpuUs() - c0);
     ++out->maps;
     out->time_us.push_back(dt);
     out->samples.push_back(r.samples);
@@ -105,6 +120,9 @@ int main(int argc, char** argv) {
   fp::PlannerOptions paper_opts;
   paper_opts.safety.mode = fp::SafetyMode::kIndicator;
   paper_opts.forward_sampling_bias = 0.0;
+  paper_opts.adjust_iterations = 0;
+  paper_opts.depth_balanced_selection = false;
+  paper_opts.stall_samples = 0;
 
   { Outcome warm; std::vector<ft::TestScene> w(stones.begin(), stones.begin() + 5); Run(w, false, footfall_opts, &warm); }
 
@@ -128,6 +146,7 @@ int main(int argc, char** argv) {
           std::string(budget) + (narrow ? ", 0.3 m beam 3 m, 5 mm grid" : ", 7-10 stones, 1 cm grid") +
           ", " + std::to_string(o.maps) + " maps";
       report.Add(prefix + "plan_time", o.time_us, "us", setting);
+      report.Add(prefix + "plan_cpu_time", o.cpu_us, "us", "thread CPU time of the same plans");
       report.Add(prefix + "samples", o.samples, "samples", setting);
       report.AddValue(prefix + "feasible_solved", o.feasible ? 100.0 * o.solved / o.feasible : 0.0,
                       "%", static_cast<std::size_t>(o.feasible),

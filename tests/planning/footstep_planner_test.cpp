@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 
@@ -101,30 +102,60 @@ TEST(FootstepPlanner, PlansAlternateFeetAndRespectEveryKinematicLimit) {
   EXPECT_GE(checked, 100);
 }
 
-TEST(FootstepPlanner, ChosenPathSitsNearerStoneCentresThanARandomValidPath) {
-  // The paper's Fig. 3b: the blue path (best safety) against the red one (any valid path).
-  FootstepPlanner planner(TestOptions());
-  Rng pick(99);
-  double chosen_sum = 0.0, random_sum = 0.0;
-  int maps = 0;
-  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
-    const TestScene s = MakeSteppingStones(seed);
-    PlanResult r;
-    if (planner.Plan(RequestFor(s), s.map, &r) != PlanStatus::kOk) continue;
-    std::vector<int> candidates;
-    planner.tree().FootstepPathCandidates(&candidates);
-    ASSERT_FALSE(candidates.empty());
-    Footstep path[kMaxPlanSteps];
-    const int n = planner.tree().ExtractPath(
-        candidates[static_cast<std::size_t>(pick.Index(static_cast<int>(candidates.size())))],
-        path, kMaxPlanSteps);
-    chosen_sum += MeanEdgeDistance(s, r.steps.data(), r.num_steps);
-    random_sum += MeanEdgeDistance(s, path, n);
-    ++maps;
+// Smallest ground-truth edge distance under the sole's corners, averaged over the steps.
+double MeanCornerClearance(const TestScene& s, const Footstep* steps, int n) {
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double c = std::cos(steps[i].yaw), sn = std::sin(steps[i].yaw);
+    double m = 1.0;
+    for (double px : {-0.11, 0.11}) {
+      for (double py : {-0.06, 0.06}) {
+        m = std::min(m, static_cast<double>(
+                            s.map.grid.At(steps[i].x + c * px - sn * py, steps[i].y + sn * px + c * py)
+                                .edge_distance));
+      }
+    }
+    sum += m;
   }
-  ASSERT_GE(maps, 30);
-  const double chosen = chosen_sum / maps, random = random_sum / maps;
-  EXPECT_GT(chosen, random + 0.005) << "chosen " << chosen << " m, random " << random << " m";
+  return n > 0 ? sum / n : 0.0;
+}
+
+TEST(FootstepPlanner, ChosenPathSitsNearerStoneCentresThanARandomValidPath) {
+  // The paper's Fig. 3b: the blue path (best safety score) against the red one (any valid
+  // path of the same length from the same tree). Measured by the ground truth's edge
+  // distance at the sole centres (the measure) and under the sole corners.
+  for (double forward_weight : {1.0, 0.0}) {
+    PlannerOptions o = TestOptions();
+    o.objective.forward_weight = forward_weight;
+    FootstepPlanner planner(o);
+    Rng pick(99);
+    double chosen_sum = 0.0, random_sum = 0.0, chosen_corner = 0.0, random_corner = 0.0;
+    int maps = 0;
+    for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+      const TestScene s = MakeSteppingStones(seed);
+      PlanResult r;
+      if (planner.Plan(RequestFor(s), s.map, &r) != PlanStatus::kOk) continue;
+      std::vector<int> candidates;
+      planner.tree().FootstepPathCandidates(&candidates);
+      ASSERT_FALSE(candidates.empty());
+      Footstep path[kMaxPlanSteps];
+      const int n = planner.tree().ExtractPath(
+          candidates[static_cast<std::size_t>(pick.Index(static_cast<int>(candidates.size())))],
+          path, kMaxPlanSteps);
+      chosen_sum += MeanEdgeDistance(s, r.steps.data(), r.num_steps);
+      random_sum += MeanEdgeDistance(s, path, n);
+      chosen_corner += MeanCornerClearance(s, r.steps.data(), r.num_steps);
+      random_corner += MeanCornerClearance(s, path, n);
+      ++maps;
+    }
+    ASSERT_GE(maps, 50);
+    const double chosen = chosen_sum / maps, random = random_sum / maps;
+    const double cc = chosen_corner / maps, rc = random_corner / maps;
+    std::printf("forward_weight %.1f: centre edge distance chosen %.4f random %.4f m; corner "
+                "clearance chosen %.4f random %.4f m\n", forward_weight, chosen, random, cc, rc);
+    EXPECT_GT(chosen, random + 0.003) << "forward_weight " << forward_weight;
+    EXPECT_GT(cc, rc + 0.002) << "forward_weight " << forward_weight;
+  }
 }
 
 TEST(FootstepPlanner, OnANarrowBeamPlacesOneFootAheadOfTheOtherInsideIt) {

@@ -59,7 +59,7 @@ TEST(SafetyScore, EdgeDistanceModeGradesWhereTheIndicatorIsFlat) {
   SafetyOptions ind, edge;
   ind.mode = SafetyMode::kIndicator;
   edge.mode = SafetyMode::kEdgeDistance;
-  const Footstep a = On(0.0, 0.0, 0), b = On(0.10, 0.0, 0);
+  const Footstep a = On(0.0, 0.0, 0), b = On(0.15, 0.0, 0);  // b: outline 2 cm from the edge
   EXPECT_NEAR(SafetyScore(ind, points).Score(a, s.map), SafetyScore(ind, points).Score(b, s.map), 1e-12);
   EXPECT_GT(SafetyScore(edge, points).Score(a, s.map), SafetyScore(edge, points).Score(b, s.map));
 }

@@ -79,14 +79,16 @@ inline TestScene MakeSteppingStones(std::uint64_t seed, int num_stones = 6, int 
   for (int i = 1; i <= num_stones; ++i) {
     const double side = i % 2 == 1 ? 1.0 : -1.0;
     terrain::TerrainBox b;
-    for (int attempt = 0; attempt < 50; ++attempt) {
-      b = Box("s" + std::to_string(i), x + rng.Uniform(0.20, 0.30), side * rng.Uniform(0.10, 0.17),
-              rng.Uniform(0.04, 0.16), rng.Uniform(0.28, 0.36), rng.Uniform(0.24, 0.32),
-              rng.Uniform(-0.25, 0.25));
-      if (fits(b)) break;
-      b.size.x() = 0.0;
+    bool placed = false;
+    for (int attempt = 0; attempt < 60 && !placed; ++attempt) {
+      // Crowded draws move the stone a little farther along the row each time.
+      const double spread = 0.01 * (attempt / 10);
+      b = Box("s" + std::to_string(i), x + rng.Uniform(0.20, 0.30) + spread,
+              side * rng.Uniform(0.10, 0.17), rng.Uniform(0.04, 0.16), rng.Uniform(0.28, 0.36),
+              rng.Uniform(0.24, 0.32), rng.Uniform(-0.25, 0.25));
+      placed = fits(b);
     }
-    if (b.size.x() == 0.0) continue;  // no room: a gap in the row
+    if (!placed) continue;
     x = b.center.x();
     s.boxes.push_back(b);
   }
@@ -116,7 +118,8 @@ inline TestScene MakeSteppingStones(std::uint64_t seed, int num_stones = 6, int 
 
 /// A start platform behind a beam `width` wide and 3 m long (the paper's Sec. VI-C uses
 /// 0.3 m), yaw +-0.2 rad, top 0.1 m, at 5 mm resolution (the paper's narrow-path map).
-/// The stance foot stands on the beam 0.3 m in, on its own half.
+/// The stance foot stands on the beam 0.3 m in, on its own half 4-7.5 cm off the centre
+/// line (nearer the centre, min_step_width leaves the other foot no room on a 0.3 m beam).
 inline TestScene MakeNarrowPath(std::uint64_t seed, double width = 0.30) {
   Rng rng(seed * 104729 + 3);
   TestScene s;
@@ -127,7 +130,7 @@ inline TestScene MakeNarrowPath(std::uint64_t seed, double width = 0.30) {
   Rasterize(&s, 0.005);
   s.stance.side = rng.Uniform() < 0.5 ? Side::kLeft : Side::kRight;
   const double sign = s.stance.side == Side::kLeft ? 1.0 : -1.0;
-  const double lx = 0.3, ly = sign * rng.Uniform(0.02, 0.07);
+  const double lx = 0.3, ly = sign * rng.Uniform(0.04, 0.075);
   s.stance.x = c * lx - sn * ly;
   s.stance.y = sn * lx + c * ly;
   s.stance.z = 0.10;

@@ -2,38 +2,65 @@
 
 #include <cmath>
 
+#include "footfall/planning/grid_lookup.hpp"
+
 namespace footfall::planning {
 
 FootholdAdjustment::FootholdAdjustment(const PlannerOptions& options) : options_(options) {}
 
 namespace {
 // Edge distance at (x, y), 0 off `region` (outside the stone counts as the edge).
-double EdgeAt(const terrain::TerrainGrid& grid, double x, double y, int region) {
-  const int i = grid.IndexOf(x, y);
+double EdgeAt(const terrain::TerrainGrid& grid, const GridLookup& lookup, double x, double y,
+              int region) {
+  const int i = lookup.Index(x, y);
   if (i < 0 || grid.region[static_cast<std::size_t>(i)] != region) return 0.0;
   return grid.edge_distance[static_cast<std::size_t>(i)];
 }
 }  // namespace
 
-bool FootholdAdjustment::PullInside(Footstep* q, const terrain::SteppableGeometry& g) const {
+bool FootholdAdjustment::PullInside(Footstep* q, const terrain::SteppableGeometry& g,
+                                    double extra) const {
+  Heading h = Heading::Of(q->yaw);
+  return PullInside(q, &h, g, extra);
+}
+
+bool FootholdAdjustment::PullInside(Footstep* q, Heading* hq, const terrain::SteppableGeometry& g,
+                                    double extra) const {
   const terrain::TerrainGrid& grid = g.grid;
-  const int i0 = grid.IndexOf(q->x, q->y);
+  const GridLookup lookup(grid);
+  const int i0 = lookup.Index(q->x, q->y);
   if (i0 < 0) return false;
   const int region = grid.region[static_cast<std::size_t>(i0)];
   if (region == terrain::TerrainGrid::kNoRegion) return false;
   const double hl = 0.5 * options_.foot.length, hw = 0.5 * options_.foot.width;
-  const double c = std::cos(q->yaw), s = std::sin(q->yaw);
+  double yaw = q->yaw;
+  double c = hq->c, s = hq->s;
+  bool turned = false;
   const double h = 1.5 * grid.resolution;  // difference step, about the cell size
-  const double slack = 0.5 * grid.resolution;
+  const double slack = 0.5 * grid.resolution + extra;
   double x = q->x, y = q->y, moved = 0.0;
   bool any = false;
   for (int it = 0; it < options_.adjust_iterations; ++it) {
-    const double d = EdgeAt(grid, x, y, region);
-    const double gx = EdgeAt(grid, x + h, y, region) - EdgeAt(grid, x - h, y, region);
-    const double gy = EdgeAt(grid, x, y + h, region) - EdgeAt(grid, x, y - h, region);
-    const double n = std::hypot(gx, gy);
+    const double d = EdgeAt(grid, lookup, x, y, region);
+    const double gx = EdgeAt(grid, lookup, x + h, y, region) - EdgeAt(grid, lookup, x - h, y, region);
+    const double gy = EdgeAt(grid, lookup, x, y + h, region) - EdgeAt(grid, lookup, x, y - h, region);
+    const double n = std::sqrt(gx * gx + gy * gy);
     if (n < 1e-9) break;
     const double ux = gx / n, uy = gy / n;
+    if (it == 0 && options_.adjust_max_yaw > 0.0) {
+      // Square the sole to the nearest edge (its normal is u): of the four headings
+      // parallel or perpendicular to u, the one nearest the sampled yaw, if near enough.
+      const double quarter = 0.5 * M_PI;
+      const double base = std::atan2(uy, ux);
+      const double k = std::round((yaw - base) / quarter);
+      const double dyaw = std::remainder(base + k * quarter - yaw, 2.0 * M_PI);
+      if (std::abs(dyaw) <= options_.adjust_max_yaw) {
+        yaw += dyaw;
+        c = std::cos(yaw);
+        s = std::sin(yaw);
+        turned = true;
+      }
+    }
     const double reach = hl * std::abs(ux * c + uy * s) + hw * std::abs(-ux * s + uy * c);
     const double need = reach + options_.min_edge_distance + slack - d;
     if (need <= 0.0) break;
@@ -45,6 +72,10 @@ bool FootholdAdjustment::PullInside(Footstep* q, const terrain::SteppableGeometr
   if (!any || moved > options_.max_adjustment) return false;
   q->x = x;
   q->y = y;
+  if (turned) {
+    q->yaw = std::remainder(yaw, 2.0 * M_PI);
+    *hq = Heading{c, s};
+  }
   return true;
 }
 

@@ -190,30 +190,44 @@ int FootstepPlanner::GrowAndSelect(const Footstep& root, int steps_wanted, const
   adjusted_ = 0;
   const double t0 = NowUs();
   int samples = 0, valid = 0;
+  int best_depth = 0, last_gain = 0;
+  double best_j = 0.0;
   // Algorithm 1, line 2: the termination condition (sample budget, tree capacity, time).
   for (; samples < options_.max_samples && !tree_.full(); ++samples) {
     if ((samples & 15) == 15 && NowUs() - t0 > options_.time_budget_us) {
       out->time_budget_hit = true;
       break;
     }
+    if (options_.stall_samples > 0 && best_depth == steps_wanted &&
+        samples - last_gain >= options_.stall_samples) {
+      break;  // anytime answer good enough: no gain for stall_samples samples
+    }
     const int sup = tree_.RandomSupportFootstep(rng_);                          // line 3
     const Footstep& q_sup = tree_.node(sup).step;
-    Footstep q_rand = region_.RandomFootstep(q_sup, dir.fx, dir.fy, rng_);     // line 4
-    Validity v = validity_.Test(&q_rand, q_sup, map);                           // line 5
+    const Heading h_sup = tree_.node(sup).heading;
+    Heading h_rand;
+    Footstep q_rand = region_.RandomFootstep(q_sup, h_sup, dir.fx, dir.fy, rng_, &h_rand);  // 4
+    Validity v = validity_.Test(&q_rand, h_rand, q_sup, h_sup, map);            // line 5
     if (v != Validity::kValid && v != Validity::kSolesOverlap && options_.adjust_iterations > 0 &&
-        adjustment_.PullInside(&q_rand, map) && region_.Contains(q_sup, q_rand)) {
-      v = validity_.Test(&q_rand, q_sup, map);  // Footfall: the pulled-in sample, once
+        adjustment_.PullInside(&q_rand, &h_rand, map, rng_.Uniform(0.0, options_.adjust_depth)) && region_.Contains(q_sup, h_sup, q_rand)) {
+      v = validity_.Test(&q_rand, h_rand, q_sup, h_sup, map);  // Footfall: the pulled-in sample
       if (v == Validity::kValid) ++adjusted_;
     }
     if (v != Validity::kValid) {
       ++out->rejections[static_cast<std::size_t>(v)];
       continue;
     }
-    q_rand.safety = safety_.Score(q_rand, map);  // Eq. 2, this foot's term
+    q_rand.safety = safety_.Score(q_rand, h_rand, map);  // Eq. 2, this foot's term
     const double yaw_cost = std::abs(WrapAngle(q_rand.yaw - dir.heading));
     const double forward = ForwardTerm(q_sup, q_rand, dir);
-    const int id = tree_.Insert(sup, q_rand, yaw_cost, forward);                // lines 6-7
-    tree_.node(id).objective = Objective(tree_.node(id));
+    const int id = tree_.Insert(sup, q_rand, h_rand, yaw_cost, forward);        // lines 6-7
+    const FootstepTree::Node& n = tree_.node(id);
+    tree_.node(id).objective = Objective(n);
+    if (n.depth > best_depth || (n.depth == best_depth && n.objective > best_j + 1e-3)) {
+      best_depth = n.depth;
+      best_j = n.objective;
+      last_gain = samples;
+    }
     ++valid;
   }
   out->samples += samples;

@@ -17,6 +17,7 @@ FootstepTree::FootstepTree(int capacity, int max_depth_capacity, Selection selec
 void FootstepTree::Reset(const Footstep& root, int max_depth) {
   nodes_[0] = Node{};
   nodes_[0].step = root;
+  nodes_[0].heading = Heading::Of(root.yaw);
   size_ = 1;
   deepest_ = 0;
   max_depth_ = std::min(max_depth, static_cast<int>(by_depth_.size()));
@@ -41,11 +42,17 @@ int FootstepTree::RandomSupportFootstep(Rng& rng) const {
 }
 
 int FootstepTree::Insert(int parent, const Footstep& step, double yaw_cost, double forward) {
+  return Insert(parent, step, Heading::Of(step.yaw), yaw_cost, forward);
+}
+
+int FootstepTree::Insert(int parent, const Footstep& step, const Heading& heading,
+                         double yaw_cost, double forward) {
   if (full()) return -1;
   const int i = size_++;
   const Node& p = nodes_[static_cast<std::size_t>(parent)];
   Node& n = nodes_[static_cast<std::size_t>(i)];
   n.step = step;
+  n.heading = heading;
   n.parent = parent;
   n.depth = p.depth + 1;
   n.safety_sum = p.safety_sum + step.safety;

@@ -78,6 +78,7 @@ void ValidateOptions(const PlannerOptions& o) {
   Check(o.max_samples >= 1, "max_samples", o.max_samples, "must be >= 1");
   Check(Finite(o.time_budget_us) && o.time_budget_us > 0, "time_budget_us", o.time_budget_us,
         "must be > 0");
+  Check(o.stall_samples >= 0, "stall_samples", o.stall_samples, "must be >= 0");
   Check(o.max_nodes >= 2 && o.max_nodes <= 10000000, "max_nodes", o.max_nodes,
         "must be in [2, 1e7]");
   Check(Finite(o.forward_sampling_bias) && o.forward_sampling_bias >= 0 &&
@@ -87,6 +88,10 @@ void ValidateOptions(const PlannerOptions& o) {
         o.adjust_iterations, "must be in [0, 4]");
   Check(Finite(o.max_adjustment) && o.max_adjustment >= 0, "max_adjustment", o.max_adjustment,
         "must be >= 0");
+  Check(Finite(o.adjust_depth) && o.adjust_depth >= 0, "adjust_depth", o.adjust_depth,
+        "must be >= 0");
+  Check(Finite(o.adjust_max_yaw) && o.adjust_max_yaw >= 0 && o.adjust_max_yaw <= M_PI / 4,
+        "adjust_max_yaw", o.adjust_max_yaw, "must be in [0, pi/4]");
   Check(Finite(o.min_edge_distance) && o.min_edge_distance >= 0, "min_edge_distance",
         o.min_edge_distance, "must be >= 0");
   Check(Finite(o.plane_tolerance) && o.plane_tolerance > 0, "plane_tolerance",

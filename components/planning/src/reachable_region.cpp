@@ -9,7 +9,13 @@ ReachableRegion::ReachableRegion(const KinematicLimits& limits, double forward_s
 
 Footstep ReachableRegion::RandomFootstep(const Footstep& support, double fwd_x, double fwd_y,
                                          Rng& rng) const {
-  const double c = std::cos(support.yaw), s = std::sin(support.yaw);
+  Heading hq;
+  return RandomFootstep(support, Heading::Of(support.yaw), fwd_x, fwd_y, rng, &hq);
+}
+
+Footstep ReachableRegion::RandomFootstep(const Footstep& support, const Heading& hs, double fwd_x,
+                                         double fwd_y, Rng& rng, Heading* hq) const {
+  const double c = hs.c, s = hs.s;
   const KinematicLimits& k = limits_;
   // Step length: uniform (the paper), or with probability forward_sampling_bias from the
   // half of the range that advances more along the commanded direction.
@@ -31,12 +37,20 @@ Footstep ReachableRegion::RandomFootstep(const Footstep& support, double fwd_x, 
   q.y = support.y + s * dx + c * dy;
   q.z = support.z;
   q.yaw = WrapAngle(support.yaw + dyaw);
+  *hq = hs.Turned(dyaw);
   return q;
 }
 
 bool ReachableRegion::Contains(const Footstep& support, const Footstep& step) const {
+  return Contains(support, Heading::Of(support.yaw), step);
+}
+
+bool ReachableRegion::Contains(const Footstep& support, const Heading& hs,
+                               const Footstep& step) const {
   if (step.side == support.side) return false;  // left/right alternation
-  const RelativePose r = Relative(support, step);
+  const double dx = step.x - support.x, dy = step.y - support.y;
+  const RelativePose r{hs.c * dx + hs.s * dy, -hs.s * dx + hs.c * dy,
+                       WrapAngle(step.yaw - support.yaw)};
   const KinematicLimits& k = limits_;
   constexpr double kEps = 1e-9;
   const double sign = step.side == Side::kLeft ? 1.0 : -1.0;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "footfall/planning/foot_frame.hpp"
+#include "footfall/planning/grid_lookup.hpp"
 
 namespace footfall::planning {
 
@@ -30,20 +31,27 @@ ValidityTest::ValidityTest(const PlannerOptions& options, const TestPoints& poin
 
 Validity ValidityTest::Test(Footstep* q, const Footstep& support,
                             const terrain::SteppableGeometry& g) const {
+  return Test(q, Heading::Of(q->yaw), support, Heading::Of(support.yaw), g);
+}
+
+Validity ValidityTest::Test(Footstep* q, const Heading& hq, const Footstep& support,
+                            const Heading& hs, const terrain::SteppableGeometry& g) const {
   const KinematicLimits& k = options_.limits;
   // Cheapest first: the sole gap needs no map lookup ("no crossing of the legs").
-  if (SolesOverlap(support, *q, options_.foot.length, options_.foot.width, k.foot_clearance)) {
+  if (SolesOverlap(support, hs, *q, hq, options_.foot.length, options_.foot.width,
+                   k.foot_clearance)) {
     return Validity::kSolesOverlap;
   }
   const terrain::TerrainGrid& grid = g.grid;
-  const double c = std::cos(q->yaw), s = std::sin(q->yaw);
+  const GridLookup lookup(grid);
+  const double c = hq.c, s = hq.s;
   int region = terrain::TerrainGrid::kNoRegion;
   const terrain::PlanarRegion* plane = nullptr;
   float z_min = 1e30f, z_max = -1e30f;
   for (const TestPoints::Point& p : points_.validity()) {
     const double wx = q->x + c * p.x - s * p.y;
     const double wy = q->y + s * p.x + c * p.y;
-    const int i = grid.IndexOf(wx, wy);
+    const int i = lookup.Index(wx, wy);
     if (i < 0) return Validity::kOffTerrain;
     const std::size_t idx = static_cast<std::size_t>(i);
     const int r = grid.region[idx];

@@ -54,6 +54,22 @@ PlanarRegion MakeBoxRegion(const TerrainBox& b, int id) {
 
 // Box i covers box j's top (from above) where they overlap when i is higher, or equally
 // high and earlier in the list (the tie rule the top-most search below also uses).
+// A box's top face with its trig precomputed (the raster loops query it per cell).
+struct Face {
+  double cx, cy, c, s, hx, hy;
+  explicit Face(const TerrainBox& b)
+      : cx(b.center.x()), cy(b.center.y()), c(std::cos(b.yaw)), s(std::sin(b.yaw)),
+        hx(0.5 * b.size.x()), hy(0.5 * b.size.y()) {}
+  // Same as TerrainBox::SignedDistanceXY.
+  double SignedDistance(double x, double y) const {
+    const double dx = x - cx, dy = y - cy;
+    const double ex = std::abs(c * dx + s * dy) - hx, ey = std::abs(-s * dx + c * dy) - hy;
+    if (ex <= 0.0 && ey <= 0.0) return std::min(-ex, -ey);
+    const double ox = std::max(ex, 0.0), oy = std::max(ey, 0.0);
+    return -std::sqrt(ox * ox + oy * oy);
+  }
+};
+
 bool Covers(const std::vector<TerrainBox>& boxes, std::size_t i, std::size_t j) {
   const double ti = boxes[i].TopZ(), tj = boxes[j].TopZ();
   return ti > tj || (ti == tj && i < j);
@@ -106,6 +122,10 @@ SteppableGeometry RasterizeBoxes(const std::vector<TerrainBox>& boxes,
     g.regions.push_back(f);
   }
 
+  std::vector<Face> faces;
+  faces.reserve(boxes.size());
+  for (const TerrainBox& b : boxes) faces.emplace_back(b);
+
   // Pass 1, per box over its bounding cells: the top-most box over each cell centre.
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     const TerrainBox& b = boxes[i];
@@ -123,7 +143,7 @@ SteppableGeometry RasterizeBoxes(const std::vector<TerrainBox>& boxes,
     for (int iy = iy0; iy <= iy1; ++iy) {
       for (int ix = ix0; ix <= ix1; ++ix) {
         const Eigen::Vector2d c = g.grid.CellCenter(ix, iy);
-        if (!b.ContainsXY(c.x(), c.y())) continue;
+        if (faces[i].SignedDistance(c.x(), c.y()) < 0.0) continue;
         const std::size_t k = static_cast<std::size_t>(iy) * w + ix;
         const int cur = g.grid.region[k];
         if (cur == TerrainGrid::kNoRegion || Covers(boxes, i, static_cast<std::size_t>(cur))) {
@@ -143,16 +163,16 @@ SteppableGeometry RasterizeBoxes(const std::vector<TerrainBox>& boxes,
       const int r = g.grid.region[k];
       double d = o.max_edge_distance;
       if (r != TerrainGrid::kNoRegion) {
-        d = std::min(d, boxes[r].SignedDistanceXY(c.x(), c.y()));
+        d = std::min(d, faces[static_cast<std::size_t>(r)].SignedDistance(c.x(), c.y()));
         for (std::size_t j = 0; j < boxes.size(); ++j) {
           if (static_cast<int>(j) == r || !Covers(boxes, j, static_cast<std::size_t>(r))) continue;
-          d = std::min(d, std::max(0.0, -boxes[j].SignedDistanceXY(c.x(), c.y())));
+          d = std::min(d, std::max(0.0, -faces[j].SignedDistance(c.x(), c.y())));
         }
       } else if (o.floor_steppable) {
         g.grid.region[k] = static_cast<std::int16_t>(floor_id);
         g.grid.surface_z[k] = static_cast<float>(o.floor_z);
-        for (const TerrainBox& b : boxes) {
-          d = std::min(d, std::max(0.0, -b.SignedDistanceXY(c.x(), c.y())));
+        for (const Face& f : faces) {
+          d = std::min(d, std::max(0.0, -f.SignedDistance(c.x(), c.y())));
         }
       } else {
         d = 0.0;

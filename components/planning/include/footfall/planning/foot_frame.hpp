@@ -15,6 +15,21 @@ inline double WrapAngle(double a) {
   return a - M_PI;
 }
 
+/// cos and sin of a foot's yaw, carried along so the sampling loop computes them once per
+/// footstep (they dominated its cost).
+struct Heading {
+  double c = 1.0, s = 0.0;
+  static Heading Of(double yaw) { return {std::cos(yaw), std::sin(yaw)}; }
+  /// The heading turned by a small angle a (|a| <= 0.8 rad; Taylor series to a^8, error
+  /// below 1e-7 at 0.8 and 1e-10 at 0.35 rad), without calling sin and cos.
+  Heading Turned(double a) const {
+    const double a2 = a * a;
+    const double sa = a * (1.0 - a2 / 6.0 * (1.0 - a2 / 20.0 * (1.0 - a2 / 42.0 * (1.0 - a2 / 72.0))));
+    const double ca = 1.0 - a2 / 2.0 * (1.0 - a2 / 12.0 * (1.0 - a2 / 30.0 * (1.0 - a2 / 56.0)));
+    return {c * ca - s * sa, s * ca + c * sa};
+  }
+};
+
 /// Pose of `step` in the frame of `support` (x, y, yaw), for the reachable-region test.
 struct RelativePose {
   double x = 0.0, y = 0.0, yaw = 0.0;
@@ -29,5 +44,8 @@ inline RelativePose Relative(const Footstep& support, const Footstep& step) {
 /// closer than `clearance`: separating-axis test of the rectangles, one grown by clearance.
 bool SolesOverlap(const Footstep& a, const Footstep& b, double length, double width,
                   double clearance);
+/// The same with the headings of a and b given.
+bool SolesOverlap(const Footstep& a, const Heading& ha, const Footstep& b, const Heading& hb,
+                  double length, double width, double clearance);
 
 }  // namespace footfall::planning

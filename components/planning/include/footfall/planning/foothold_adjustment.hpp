@@ -9,9 +9,12 @@
 // h(g) = L/2 |g . x_foot| + W/2 |g . y_foot| toward that edge (the rectangle's support
 // function), so it clears the edge by min_edge_distance when d >= h(g) + min_edge_distance
 // + slack. The centre moves along g by the missing distance. A second iteration handles the
-// second edge at a stone corner.
+// second edge at a stone corner. On the first iteration the sole may also turn by up to
+// adjust_max_yaw to square itself to that edge (a sole parallel to a stone's sides fits
+// where a skewed one does not).
 #pragma once
 
+#include "footfall/planning/foot_frame.hpp"
 #include "footfall/planning/footstep.hpp"
 #include "footfall/planning/planner_options.hpp"
 #include "footfall/terrain/steppable_geometry.hpp"
@@ -25,7 +28,13 @@ class FootholdAdjustment {
   /// Moves `q` (x, y) toward the interior of the region under its centre. Returns false
   /// (q unchanged) when the centre is on no region, the layer is flat there, or the move
   /// would exceed max_adjustment.
-  bool PullInside(Footstep* q, const terrain::SteppableGeometry& g) const;
+  /// `extra`: clearance to aim for beyond min_edge_distance, m (the planner draws it in
+  /// [0, adjust_depth] so pulled samples spread over the stone instead of all landing on
+  /// the just-fits contour).
+  bool PullInside(Footstep* q, const terrain::SteppableGeometry& g, double extra = 0.0) const;
+  /// The same with q's heading given (updated when the sole turns).
+  bool PullInside(Footstep* q, Heading* hq, const terrain::SteppableGeometry& g,
+                  double extra = 0.0) const;
 
  private:
   const PlannerOptions& options_;

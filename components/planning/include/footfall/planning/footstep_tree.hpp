@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "footfall/planning/foot_frame.hpp"
 #include "footfall/planning/footstep.hpp"
 #include "footfall/planning/random.hpp"
 
@@ -14,6 +15,7 @@ class FootstepTree {
  public:
   struct Node {
     Footstep step;
+    Heading heading;         ///< cos and sin of step.yaw
     int parent = -1;         ///< index of the support footstep, -1 for the root
     int depth = 0;           ///< steps from the root (root = 0)
     double safety_sum = 0;   ///< f_safety of the path root..this (Eq. 2, normalised terms)
@@ -43,6 +45,9 @@ class FootstepTree {
   /// Algorithm 1, lines 6-7: connect q_sup (index `parent`) with q_rand and insert q_rand.
   /// Returns the new node's index (for the caller to set its objective), or -1 when full.
   int Insert(int parent, const Footstep& step, double yaw_cost, double forward);
+  /// The same with the step's heading given.
+  int Insert(int parent, const Footstep& step, const Heading& heading, double yaw_cost,
+             double forward);
 
   /// Algorithm 1, line 10: P <- FootstepPathCandidates(T), the paths with the most steps
   /// (the first criterion of the ordering: more steps first); fills `out` with the index

@@ -38,8 +38,9 @@ struct TestPointOptions {
   int validity_ny = 3;       ///< (3 x 3 = corners, edge midpoints, centre), each >= 2
   int score_nx = 5;          ///< safety points: nx x ny grid spanning the sole grown by
   int score_ny = 5;          ///< score_margin on every side, each >= 1
-  double score_margin = 0.04;  ///< m, >= 0
-  double rbf_sigma = 0.10;   ///< m, width of the RBF weight w_k = exp(-|x_k|^2 / (2 sigma^2))
+  double score_margin = 0.02;  ///< m, >= 0
+  double rbf_sigma = 0.30;   ///< m, width of the RBF weight w_k = exp(-|x_k|^2 / (2 sigma^2));
+                             ///< wide, so the points near the sole's outline count (docs)
 };
 
 /// How a test point scores in Eq. 2.
@@ -51,7 +52,7 @@ enum class SafetyMode : std::uint8_t {
 
 struct SafetyOptions {
   SafetyMode mode = SafetyMode::kEdgeDistance;
-  double edge_saturation = 0.06;  ///< m, edge distance that counts as fully safe (> 0)
+  double edge_saturation = 0.04;  ///< m, edge distance that counts as fully safe (> 0)
 };
 
 /// The path objective J after "more steps first" (Eq. 1 with a forward bias, Sec. VI).
@@ -75,8 +76,11 @@ struct PlannerOptions {
   int max_steps = 4;   ///< default plan length (a request may ask 1..kMaxPlanSteps)
 
   // Termination of Algorithm 1 (line 2): whichever comes first; the answer is anytime.
-  int max_samples = 1500;        ///< RandomFootstep draws per plan, >= 1
-  double time_budget_us = 2000;  ///< wall time per plan, us, > 0 (checked every 16 samples)
+  int max_samples = 3000;        ///< RandomFootstep draws per plan, >= 1
+  double time_budget_us = 1500;  ///< wall time per plan, us, > 0 (checked every 16 samples)
+  /// Footfall: once a path of the full length exists, stop after this many samples without
+  /// a better one (the objective rose by less than 1e-3); 0 = never (the paper's budget only).
+  int stall_samples = 600;
   int max_nodes = 4096;          ///< tree capacity, preallocated; sampling stops when full
   std::uint64_t seed = 1;        ///< default RNG seed (a request may override it)
 
@@ -92,6 +96,10 @@ struct PlannerOptions {
   /// sample whose centre is on a region toward its interior (0 = the paper), in [0, 4].
   int adjust_iterations = 2;
   double max_adjustment = 0.12;  ///< m, largest total pull, >= 0
+  double adjust_depth = 0.04;    ///< m, pulled samples aim for a clearance drawn uniformly
+                                 ///< in [0, adjust_depth] beyond min_edge_distance, >= 0
+  double adjust_max_yaw = 0.0;   ///< rad, largest turn that squares the sole to the nearest
+                                 ///< edge during the pull (0 = keep the sampled yaw), >= 0
 
   double min_edge_distance = 0.01;  ///< m, each validity point this far inside its region
                                     ///< (absorbs the grid's cell size), >= 0

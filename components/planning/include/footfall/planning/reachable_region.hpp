@@ -20,10 +20,15 @@ class ReachableRegion {
   /// commanded direction (fwd_x, fwd_y: unit vector in the map frame, or zero for none).
   /// z, region and safety are left for ValidityTest and SafetyScore.
   Footstep RandomFootstep(const Footstep& support, double fwd_x, double fwd_y, Rng& rng) const;
+  /// The same with the support's heading given; writes the new step's heading to *hq.
+  Footstep RandomFootstep(const Footstep& support, const Heading& hs, double fwd_x, double fwd_y,
+                          Rng& rng, Heading* hq) const;
 
   /// True when `step` lies in the region of `support` (opposite sides, x, width and yaw
   /// limits). Heights are ValidityTest's part.
   bool Contains(const Footstep& support, const Footstep& step) const;
+  /// The same with the support's heading given.
+  bool Contains(const Footstep& support, const Heading& hs, const Footstep& step) const;
 
   const KinematicLimits& limits() const { return limits_; }
 

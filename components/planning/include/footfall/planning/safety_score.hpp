@@ -4,6 +4,7 @@
 // a neighbouring stone at another height does not support the sole.
 #pragma once
 
+#include "footfall/planning/foot_frame.hpp"
 #include "footfall/planning/footstep.hpp"
 #include "footfall/planning/planner_options.hpp"
 #include "footfall/planning/test_points.hpp"
@@ -19,6 +20,8 @@ class SafetyScore {
   /// (ValidityTest does). kIndicator: the paper's indicator; kEdgeDistance: the indicator
   /// graded by the grid's edge distance, min(1, d_edge(x_k) / edge_saturation).
   double Score(const Footstep& step, const terrain::SteppableGeometry& g) const;
+  /// The same with the step's heading given.
+  double Score(const Footstep& step, const Heading& h, const terrain::SteppableGeometry& g) const;
 
  private:
   SafetyOptions options_;

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include "footfall/planning/foot_frame.hpp"
 #include "footfall/planning/footstep.hpp"
 #include "footfall/planning/planner_options.hpp"
 #include "footfall/planning/test_points.hpp"
@@ -40,6 +41,9 @@ class ValidityTest {
   /// the region's slope; the step height against the support sole; the sole gap.
   Validity Test(Footstep* candidate, const Footstep& support,
                 const terrain::SteppableGeometry& g) const;
+  /// The same with both headings given (the sampling loop's form).
+  Validity Test(Footstep* candidate, const Heading& hq, const Footstep& support,
+                const Heading& hs, const terrain::SteppableGeometry& g) const;
 
  private:
   const PlannerOptions& options_;
