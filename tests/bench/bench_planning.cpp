@@ -36,7 +36,9 @@ struct Outcome {
   std::vector<double> time_us;
   std::vector<double> cpu_us;
   std::vector<double> samples;
-  std::vector<double> edge_m;  // ground-truth edge distance at each chosen sole centre
+  std::vector<double> edge_m;     // ground-truth edge distance at each chosen sole centre
+  std::vector<double> corner_m;   // ... smallest under the chosen sole's corners
+  std::vector<double> random_edge_m, random_corner_m;  // the same for a random valid path
   int maps = 0, feasible = 0, solved = 0, solved_ok_any = 0, wrong = 0, time_hits = 0;
 };
 
@@ -59,11 +61,15 @@ bool StepsOnGroundTruth(const ft::TestScene& s, const fp::PlanResult& r, const f
   return true;
 }
 
+double CornerClearance(const ft::TestScene& s, const fp::Footstep& q, const fp::FootGeometry& f);
+
 void Run(const std::vector<ft::TestScene>& scenes, bool narrow, const fp::PlannerOptions& opts,
          Outcome* out) {
   fp::FootstepPlanner planner(opts);
   fp::FootstepPlanner reference(Reference(opts));
   fp::PlanResult r, rr;
+  std::vector<int> candidates;
+  fp::Rng pick(7);
   for (const ft::TestScene& s : scenes) {
     fp::PlanRequest req;
     req.stance = s.stance;
@@ -87,6 +93,17 @@ void Run(const std::vector<ft::TestScene>& scenes, bool narrow, const fp::Planne
       if (!StepsOnGroundTruth(s, r, opts, narrow ? 0 : -1)) ++out->wrong;
       for (int i = 0; i < r.num_steps; ++i) {
         out->edge_m.push_back(s.map.grid.At(r.steps[i].x, r.steps[i].y).edge_distance);
+        out->corner_m.push_back(CornerClearance(s, r.steps[i], opts.foot));
+      }
+      // The paper's red path: any valid path of the same length from the same tree.
+      planner.tree().FootstepPathCandidates(&candidates);
+      fp::Footstep path[fp::kMaxPlanSteps];
+      const int n = planner.tree().ExtractPath(
+          candidates[static_cast<std::size_t>(pick.Index(static_cast<int>(candidates.size())))],
+          path, fp::kMaxPlanSteps);
+      for (int i = 0; i < n; ++i) {
+        out->random_edge_m.push_back(s.map.grid.At(path[i].x, path[i].y).edge_distance);
+        out->random_corner_m.push_back(CornerClearance(s, path[i], opts.foot));
       }
     }
     bool feasible = full;
@@ -97,6 +114,19 @@ void Run(const std::vector<ft::TestScene>& scenes, bool narrow, const fp::Planne
     out->feasible += feasible ? 1 : 0;
     out->solved += full ? 1 : 0;
   }
+}
+
+// Smallest ground-truth edge distance under the sole's four corners, m.
+double CornerClearance(const ft::TestScene& s, const fp::Footstep& q, const fp::FootGeometry& f) {
+  const double c = std::cos(q.yaw), sn = std::sin(q.yaw);
+  double m = 1e9;
+  for (double px : {-0.5 * f.length, 0.5 * f.length}) {
+    for (double py : {-0.5 * f.width, 0.5 * f.width}) {
+      m = std::min(m, static_cast<double>(
+                          s.map.grid.At(q.x + c * px - sn * py, q.y + sn * px + c * py).edge_distance));
+    }
+  }
+  return m;
 }
 
 double Mean(const std::vector<double>& v) {
@@ -160,13 +190,26 @@ int main(int argc, char** argv) {
                       static_cast<std::size_t>(o.solved_ok_any), "sole corner outside its box (must be 0)");
       report.AddValue(prefix + "time_budget_hit", o.time_hits, "plans", static_cast<std::size_t>(o.maps));
       report.Add(prefix + "edge_distance", o.edge_m, "m",
-                 "ground-truth distance from each chosen sole centre to its stone's edge");
-      std::printf("%s %s: mean edge distance %.4f m, solved %d/%d feasible\n", c.name,
-                  map_name.c_str(), Mean(o.edge_m), o.solved, o.feasible);
+                 "ground truth: chosen sole centre to its stone's edge");
+      report.Add(prefix + "corner_clearance", o.corner_m, "m",
+                 "ground truth: smallest edge distance under the chosen sole's corners");
+      report.Add(prefix + "random_path.edge_distance", o.random_edge_m, "m",
+                 "the same for a random valid path of the same length from the same tree");
+      report.Add(prefix + "random_path.corner_clearance", o.random_corner_m, "m",
+                 "the same for a random valid path of the same length from the same tree");
+      std::printf("%s %s: mean edge distance chosen %.4f m (random valid path %.4f m), mean corner "
+                  "clearance chosen %.4f m (random %.4f m), solved %d/%d feasible\n",
+                  c.name, map_name.c_str(), Mean(o.edge_m), Mean(o.random_edge_m),
+                  Mean(o.corner_m), Mean(o.random_corner_m), o.solved, o.feasible);
     }
   }
   report.AddRatio("footfall/paper time, stones", "footfall.stones.plan_time", "paper.stones.plan_time");
   report.AddRatio("footfall/paper edge distance, stones", "footfall.stones.edge_distance",
                   "paper.stones.edge_distance");
+  report.AddRatio("footfall/paper corner clearance, stones", "footfall.stones.corner_clearance",
+                  "paper.stones.corner_clearance");
+  report.AddRatio("footfall/paper time, narrow", "footfall.narrow.plan_time", "paper.narrow.plan_time");
+  report.AddRatio("footfall/paper corner clearance, narrow", "footfall.narrow.corner_clearance",
+                  "paper.narrow.corner_clearance");
   return report.Finish(args);
 }

@@ -6,10 +6,24 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <new>
 #include <limits>
 
 #include "stepping_stone_maps.hpp"
+
+// Counts heap allocations in this test binary, to check that planning does not allocate.
+namespace {
+std::size_t g_allocations = 0;
+}
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace footfall::planning {
 namespace {
@@ -321,6 +335,24 @@ TEST(FootstepPlanner, InvalidOptionsThrowNamingTheField) {
   o = PlannerOptions{};
   o.forward_sampling_bias = 1.5;
   EXPECT_THROW(FootstepPlanner p(o), std::invalid_argument);
+}
+
+TEST(FootstepPlanner, PlanningAllocatesNothingAfterConstruction) {
+  FootstepPlanner planner(TestOptions());
+  const TestScene ok = MakeSteppingStones(4), beam = MakeNarrowPath(4);
+  PlanResult r, revised;
+  PlanRequest bad = RequestFor(ok);
+  bad.stance.x = std::numeric_limits<double>::quiet_NaN();
+  PlanRequest beam_req = RequestFor(beam);
+  const std::size_t before = g_allocations;
+  planner.Plan(RequestFor(ok), ok.map, &r);
+  planner.Plan(beam_req, beam.map, &r);
+  planner.Plan(bad, ok.map, &r);
+  planner.Plan(RequestFor(ok), ok.map, &r);
+  planner.CheckPlan(ok.stance, r.steps.data(), r.num_steps, beam.map);
+  planner.Replan(RequestFor(ok), r.steps.data(), r.num_steps, beam.map, &revised);
+  EXPECT_EQ(g_allocations - before, 0u);
+  EXPECT_GT(g_allocations, 0u);  // the counter works (the scenes above allocated)
 }
 
 TEST(FootstepPlanner, RequestCanAskForMoreSteps) {
