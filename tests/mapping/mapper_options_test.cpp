@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <set>
+#include <type_traits>
 
 namespace footfall::mapping {
 namespace {
@@ -41,6 +43,28 @@ TEST(MapperOptions, EachBadFieldIsNamed) {
     const std::string why = o.Validate();
     EXPECT_NE(why.find("MapperOptions." + words), std::string::npos) << words << " -> " << why;
   }
+}
+
+TEST(MapperOptions, VisitOptionsNamesEveryField) {
+  MapperOptions o;
+  std::vector<std::string> names;
+  int doubles = 0;
+  VisitOptions(&o, [&](const char* name, auto& field) {
+    names.push_back(name);
+    if constexpr (std::is_same_v<std::decay_t<decltype(field)>, double>) {
+      ++doubles;
+      if (names.back() == "voxel_size_m") field = 0.005;
+    }
+  });
+  EXPECT_EQ(names.size(), 29u);
+  EXPECT_EQ(doubles, 20);
+  EXPECT_DOUBLE_EQ(o.voxel_size_m, 0.005);
+  EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
+  FloorPolicy p = FloorPolicy::kSteppable;
+  EXPECT_TRUE(ParseFloorPolicy("forbid_at_height", &p));
+  EXPECT_EQ(p, FloorPolicy::kForbidAtHeight);
+  EXPECT_FALSE(ParseFloorPolicy("forbidden", &p));
+  EXPECT_STREQ(ToString(FloorPolicy::kForbidLowest), "forbid_lowest");
 }
 
 }  // namespace

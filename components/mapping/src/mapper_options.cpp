@@ -71,6 +71,25 @@ std::string MapperOptions::Validate() const {
   return "";
 }
 
+const char* ToString(FloorPolicy p) {
+  switch (p) {
+    case FloorPolicy::kSteppable: return "steppable";
+    case FloorPolicy::kForbidLowest: return "forbid_lowest";
+    case FloorPolicy::kForbidAtHeight: return "forbid_at_height";
+  }
+  return "unknown";
+}
+
+bool ParseFloorPolicy(const std::string& name, FloorPolicy* p) {
+  for (FloorPolicy q : {FloorPolicy::kSteppable, FloorPolicy::kForbidLowest, FloorPolicy::kForbidAtHeight}) {
+    if (name == ToString(q)) {
+      *p = q;
+      return true;
+    }
+  }
+  return false;
+}
+
 MapperOptions MapperOptions::NarrowPath() {
   MapperOptions o;
   o.voxel_size_m = 0.005;

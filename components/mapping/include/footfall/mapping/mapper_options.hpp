@@ -91,4 +91,45 @@ struct MapperOptions {
   static MapperOptions NarrowPath();
 };
 
+/// "steppable", "forbid_lowest", "forbid_at_height".
+const char* ToString(FloorPolicy p);
+/// Parses ToString's names; false (and *p unchanged) for anything else.
+bool ParseFloorPolicy(const std::string& name, FloorPolicy* p);
+
+/// Calls f(name, field) for every field of `o` (names as in docs/mapping.md, "roi.x_min"),
+/// with field a double&, int&, bool&, std::uint64_t& or FloorPolicy&, so an adapter can
+/// declare one parameter per field and reject keys that match none.
+template <class F>
+void VisitOptions(MapperOptions* o, F&& f) {
+  f("min_depth_m", o->min_depth_m);
+  f("max_depth_m", o->max_depth_m);
+  f("roi.x_min", o->roi.x_min);
+  f("roi.x_max", o->roi.x_max);
+  f("roi.y_min", o->roi.y_min);
+  f("roi.y_max", o->roi.y_max);
+  f("roi.z_min", o->roi.z_min);
+  f("roi.z_max", o->roi.z_max);
+  f("voxel_size_m", o->voxel_size_m);
+  f("plane_distance_m", o->plane_distance_m);
+  f("plane_axis_angle_deg", o->plane_axis_angle_deg);
+  f("ransac_iterations", o->ransac_iterations);
+  f("ransac_score_samples", o->ransac_score_samples);
+  f("ransac_sample_radius_m", o->ransac_sample_radius_m);
+  f("max_planes", o->max_planes);
+  f("min_plane_area_m2", o->min_plane_area_m2);
+  f("plane_refinements", o->plane_refinements);
+  f("ransac_seed", o->ransac_seed);
+  f("region_gap_close_m", o->region_gap_close_m);
+  f("splat_sample_footprint", o->splat_sample_footprint);
+  f("min_region_area_m2", o->min_region_area_m2);
+  f("min_region_inradius_m", o->min_region_inradius_m);
+  f("max_region_tilt_deg", o->max_region_tilt_deg);
+  f("floor_policy", o->floor_policy);
+  f("floor_z_m", o->floor_z_m);
+  f("floor_tolerance_m", o->floor_tolerance_m);
+  f("floor_min_area_m2", o->floor_min_area_m2);
+  f("build_octree", o->build_octree);
+  f("keep_traversable_points", o->keep_traversable_points);
+}
+
 }  // namespace footfall::mapping
