@@ -2,6 +2,8 @@
 // the reference it must beat (DEPENDENCY-NOTES: mj_step ~17 us; mj_ray ~25 ms a frame).
 #include <mujoco/mujoco.h>
 
+#include <time.h>
+
 #include <cmath>
 #include <limits>
 #include <string>
@@ -51,6 +53,14 @@ void MjRayRows(const mjModel* m, const mjData* d, const fs::DepthCamera& cam,
     }
 }
 
+// CPU time of this thread, us: what one core spends, apart from preemption by other
+// processes (the shared VM runs several builds at once; wall-clock tails show them).
+double ThreadCpuUs() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e6 + ts.tv_nsec * 1e-3;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -64,12 +74,14 @@ int main(int argc, char** argv) {
   {
     fs::SimRobot robot(stones);
     mjData* scratch = mj_makeData(robot.model());
-    std::vector<double> step_us, period_us, period_pct;
+    std::vector<double> step_us, period_us, period_pct, period_cpu_us;
     for (int i = 0; i < periods; ++i) {
       robot.SetCommand(Sway(i));
+      const double c0 = ThreadCpuUs();
       const double t0 = fb::NowUs();
       robot.Step();
       const double t1 = fb::NowUs();
+      period_cpu_us.push_back(ThreadCpuUs() - c0);
       period_us.push_back(t1 - t0);
       period_pct.push_back(100.0 * (t1 - t0) / (fs::kControlPeriod * 1e6));
       // mj_step alone on a copy of the same state (same contacts, same servo torques).
@@ -85,6 +97,7 @@ int main(int argc, char** argv) {
     report.Add("control_period", period_us, "us",
                "SimRobot::Step: 4 physics steps + PD servos + events + sensors + contacts");
     report.Add("control_period_of_2ms", period_pct, "%", "target: <= 10% (>= 90% of 2 ms free)");
+    report.Add("control_period_cpu", period_cpu_us, "us", "thread CPU time of SimRobot::Step");
   }
 
   // --- Depth frame at 512 x 512 on the stepping-stone scene, from the head camera. ---
@@ -95,12 +108,14 @@ int main(int argc, char** argv) {
     fs::DepthCameraModel model;
     fs::DepthCamera cam(model);
     std::vector<float> depth, clean;
-    std::vector<double> frame_ms, noiseless_ms;
+    std::vector<double> frame_ms, noiseless_ms, frame_cpu_ms;
     const int frames = args.quick ? 20 : 200;
     for (int i = 0; i < frames; ++i) {
+      const double c0 = ThreadCpuUs();
       const double t0 = fb::NowUs();
       cam.Render(robot.boxes(), T, &depth);
       frame_ms.push_back((fb::NowUs() - t0) / 1000.0);
+      frame_cpu_ms.push_back((ThreadCpuUs() - c0) / 1000.0);
       const double t1 = fb::NowUs();
       cam.RenderNoiseless(robot.boxes(), T, &clean);
       noiseless_ms.push_back((fb::NowUs() - t1) / 1000.0);
@@ -112,6 +127,7 @@ int main(int argc, char** argv) {
                                 std::to_string(valid) + " returns, 1 core";
     report.Add("depth_frame", frame_ms, "ms", setting + ", 5 mm noise");
     report.Add("depth_frame_noiseless", noiseless_ms, "ms", setting);
+    report.Add("depth_frame_cpu", frame_cpu_ms, "ms", "thread CPU time of one noisy frame");
 
     // MuJoCo's mj_ray for the same image (terrain geoms only, after mj_forward). Slow, so
     // --quick times 32 rows and scales to the full frame.
