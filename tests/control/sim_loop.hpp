@@ -48,7 +48,14 @@ class SimLoop {
       cmd.mode = sim::CommandMode::kPosition;
       cmd.position = out.position;
       robot_.SetCommand(cmd);
+      robot_.SetGaitInfo(Gait(t_));
       robot_.Step();
+      const sim::ContactState& contacts = robot_.contacts();
+      if (!misstep_ && (contacts.foot_on_forbidden[0] || contacts.foot_on_forbidden[1] ||
+                        contacts.non_foot_on_terrain)) {
+        misstep_ = true;
+        misstep_what_ = contacts.non_foot_on_terrain ? contacts.non_foot_link : "a foot on forbidden ground";
+      }
       t_ += 0.002;
       if (out.state == WalkingState::kFallen || out.state == WalkingState::kFault) {
         fallen_ = true;
@@ -57,7 +64,23 @@ class SimLoop {
     }
   }
 
+  /// The controller's gait for the scenario's gait-triggered events: step k is the k-th
+  /// swing (1 = the first), the phase and its fraction.
+  sim::GaitInfo Gait(double t) const {
+    sim::GaitInfo g;
+    const StepDataBuffer& b = controller_.buffer();
+    if (b.empty()) return g;
+    g.step = b.completed_steps() + 1;
+    if (b.swinging(t)) {
+      g.phase = sim::GaitPhase::kSwing;
+      g.fraction = (t - b.step_start_time(0)) / b.step(0).single_support_s;
+    }
+    return g;
+  }
+
   WalkingController& controller() { return controller_; }
+  bool misstep() const { return misstep_; }
+  const char* misstep_what() const { return misstep_what_; }
   sim::SimRobot& robot() { return robot_; }
   double t() const { return t_; }
   bool fallen() const { return fallen_; }
@@ -70,6 +93,8 @@ class SimLoop {
   WalkingController controller_;
   double t_ = 0.0;
   bool fallen_ = false;
+  bool misstep_ = false;
+  const char* misstep_what_ = "";
   int bad_ticks_ = 0;
 };
 

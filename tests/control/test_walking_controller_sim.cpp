@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "sim_loop.hpp"
 #include "walk_plans.hpp"
@@ -187,6 +188,80 @@ TEST(WalkingControllerSim, WalksOnStanceRelativePlansAnsweringRequests) {
   EXPECT_GE(requests, 12);
   // Unanswered requests past the timeout brought it to a stop in double support.
   EXPECT_EQ(loop.controller().state(), WalkingState::kStanding);
+}
+
+// One step per stone, stone centres and yaws straight from the scenario (a stand-in for the
+// planner), then two steps onto the goal platform.
+std::vector<Footstep> StonePlan(const sim::Scenario& sc, int stones, double ss, double ds) {
+  const double z0 = sc.StartSupportZ();
+  std::vector<Footstep> plan;
+  Side side = Side::kLeft;
+  auto add = [&](const Eigen::Vector3d& p, double yaw) {
+    Footstep f;
+    f.side = side;
+    f.pose.position = p;
+    f.pose.yaw = yaw;
+    f.single_support_s = ss;
+    f.double_support_s = ds;
+    plan.push_back(f);
+    side = Other(side);
+  };
+  for (int i = 1; i <= stones; ++i) {
+    const sim::TerrainBoxSpec& b = sc.terrain[sc.FindBox("s" + std::to_string(i))];
+    add(Eigen::Vector3d(b.center.x(), b.center.y(), b.TopZ() - z0), b.yaw);
+  }
+  const sim::TerrainBoxSpec& g = sc.terrain[sc.FindBox("goal")];
+  for (int i = 0; i < 2; ++i)
+    add(Eigen::Vector3d(g.center.x() - 0.15, side == Side::kLeft ? 0.1 : -0.1, g.TopZ() - z0), 0.0);
+  return plan;
+}
+
+TEST(WalkingControllerSim, CrossesSteppingStonesOnAGivenPlan) {
+  SimLoop loop(std::string(FOOTFALL_SOURCE_DIR) + "/launch_configs/scenarios/stepping_stones.yaml");
+  loop.RunUntil(1.0);
+  const auto plan = StonePlan(loop.robot().scenario(), 11, 0.6, 0.25);
+  const ChangeResult r = loop.controller().SetPlan(plan, loop.t());
+  ASSERT_TRUE(r) << r.reason;
+  loop.RunUntil(1.0 + 2.5 + 13 * 0.85 + 1.5);
+  ASSERT_FALSE(loop.fallen()) << loop.controller().state_reason() << " at t = " << loop.t();
+  EXPECT_FALSE(loop.misstep()) << loop.misstep_what();
+  EXPECT_EQ(loop.controller().buffer().completed_steps(), 13);
+  EXPECT_GT(loop.pelvis_x(), 3.3);
+  EXPECT_EQ(loop.robot().physics_warning(), nullptr);
+}
+
+// The paper's second experiment: s4 is pulled 8 cm forward early in the swing onto it; a
+// stand-in planner that sees the stone (the simulator's box pose) moves the landing, and the
+// controller retargets the swing.
+TEST(WalkingControllerSim, RetargetsOntoAStoneMovedDuringTheSwing) {
+  SimLoop loop(std::string(FOOTFALL_SOURCE_DIR) + "/launch_configs/scenarios/moving_stone.yaml");
+  const sim::Scenario& sc = loop.robot().scenario();
+  const int s4 = sc.FindBox("s4") + 1;  // boxes()[0] is the floor
+  loop.RunUntil(1.0);
+  const auto plan = StonePlan(sc, 10, 0.6, 0.25);
+  ASSERT_TRUE(loop.controller().SetPlan(plan, loop.t()));
+  const Eigen::Vector3d s4_start = loop.robot().boxes()[s4].pose.translation();
+  bool retargeted = false;
+  double landed_x = 0.0;
+  loop.RunUntil(1.0 + 2.5 + 12 * 0.85 + 1.5, [&](double t) {
+    WalkingController& c = loop.controller();
+    const Eigen::Vector3d moved = loop.robot().boxes()[s4].pose.translation() - s4_start;
+    if (!retargeted && moved.norm() > 0.079 && c.buffer().completed_steps() == 3 && c.buffer().swinging(t)) {
+      Footstep step = c.buffer().step(0);
+      step.pose.position.head<2>() += moved.head<2>();
+      const ChangeResult r = c.ModifyStep(0, step, t);
+      EXPECT_TRUE(r) << r.reason;
+      retargeted = true;
+    }
+    if (landed_x == 0.0 && c.buffer().completed_steps() == 4)
+      landed_x = loop.robot().truth().right_sole.translation().x();
+  });
+  EXPECT_EQ(loop.robot().events_fired(), 1);
+  EXPECT_TRUE(retargeted);
+  ASSERT_FALSE(loop.fallen()) << loop.controller().state_reason() << " at t = " << loop.t();
+  EXPECT_FALSE(loop.misstep()) << loop.misstep_what();
+  EXPECT_NEAR(landed_x, s4_start.x() + 0.08, 0.03);  // on the stone where it went
+  EXPECT_EQ(loop.controller().buffer().completed_steps(), 12);
 }
 
 }  // namespace
