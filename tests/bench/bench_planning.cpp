@@ -158,13 +158,17 @@ int main(int argc, char** argv) {
 
   BenchReport report("bench_planning: footstep planner core (paper Sec. V, Alg. 1), one core");
   char budget[200];
-  std::snprintf(budget, sizeof(budget), "4 steps, budgets %d samples / %.0f us, %d nodes",
-                footfall_opts.max_samples, footfall_opts.time_budget_us, footfall_opts.max_nodes);
   struct Config {
     const char* name;
     fp::PlannerOptions opts;
   };
-  const Config configs[] = {{"footfall", footfall_opts}, {"paper", paper_opts}};
+  // The same planner with the time budget lifted: its success rate is the algorithm's, free
+  // of what other processes on the machine do to the wall clock.
+  fp::PlannerOptions samples_only = footfall_opts;
+  samples_only.time_budget_us = 1e9;
+  const Config configs[] = {{"footfall", footfall_opts},
+                            {"paper", paper_opts},
+                            {"footfall_samples_only", samples_only}};
   for (const Config& c : configs) {
     for (int kind = 0; kind < 2; ++kind) {
       const bool narrow = kind == 1;
@@ -172,6 +176,11 @@ int main(int argc, char** argv) {
       Run(narrow ? beams : stones, narrow, c.opts, &o);
       const std::string map_name = narrow ? "narrow" : "stones";
       const std::string prefix = std::string(c.name) + "." + map_name + ".";
+      const std::string time_budget = c.opts.time_budget_us >= 1e8
+                                          ? std::string("no time limit")
+                                          : std::to_string(static_cast<int>(c.opts.time_budget_us)) + " us";
+      std::snprintf(budget, sizeof(budget), "4 steps, budgets %d samples / %s, stall %d, %d nodes",
+                    c.opts.max_samples, time_budget.c_str(), c.opts.stall_samples, c.opts.max_nodes);
       const std::string setting =
           std::string(budget) + (narrow ? ", 0.3 m beam 3 m, 5 mm grid" : ", 7-10 stones, 1 cm grid") +
           ", " + std::to_string(o.maps) + " maps";
