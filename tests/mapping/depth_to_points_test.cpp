@@ -42,6 +42,20 @@ TEST(DepthToPoints, BackProjectsAndTransforms) {
   EXPECT_NEAR(out.z[1], p.z(), 1e-5);
 }
 
+TEST(DepthToPoints, HonoursTheRowStride) {
+  // Two rows of three pixels, each row padded to four floats (the padding is not read).
+  std::vector<float> d = {1.0f, 1.0f, 1.0f, -7.0f, 2.0f, 2.0f, 2.0f};
+  DepthFrame f = Frame(d, 3, 2);
+  f.row_stride = 4;
+  ASSERT_EQ(f.Check(), "");
+  PointSet out;
+  const DepthConversionStats st = DepthToPoints(f, Eigen::Isometry3d::Identity(), 0.25, 3.0, &out);
+  EXPECT_EQ(st.valid, 6u);
+  EXPECT_EQ(st.no_return, 0u);
+  EXPECT_FLOAT_EQ(out.z[3], 2.0f);
+  EXPECT_NEAR(out.y[3], (1.0 - 1.0) / 120 * 2, 1e-6);
+}
+
 TEST(DepthToPoints, FrameCheckNamesTheProblem) {
   std::vector<float> d(6, 1.0f);
   DepthFrame f = Frame(d, 3, 2);

@@ -101,7 +101,10 @@ TEST(TerrainMapper, StonesAreSeparateRegionsAtTheirTruePlaces) {
     EXPECT_TRUE(s.steppable) << kStones[i].name;
     EXPECT_EQ(s.region, r->id) << kStones[i].name;
     EXPECT_NEAR(s.z, top, tol) << kStones[i].name;
-    EXPECT_GT(s.edge_distance, 0.08) << kStones[i].name;
+    // Distance to the edge at the centre: half the smaller side (the cells' centres sit
+    // half a cell inside, the outline within a cell of the truth).
+    EXPECT_NEAR(s.edge_distance, 0.5 * std::min(kStones[i].size.x(), kStones[i].size.y()), 0.015)
+        << kStones[i].name;
   }
 }
 
