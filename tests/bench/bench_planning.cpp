@@ -212,6 +212,56 @@ int main(int argc, char** argv) {
                   Mean(o.corner_m), Mean(o.random_corner_m), o.solved, o.feasible);
     }
   }
+  // Ablation: each of Footfall's changes to the paper's Algorithm 1 switched off alone, on
+  // the first maps, without the time budget (so machine load does not decide success).
+  {
+    const int n_ablation = args.quick ? 50 : 300;
+    std::vector<ft::TestScene> sub(stones.begin(), stones.begin() + n_ablation);
+    struct Variant {
+      const char* name;
+      fp::PlannerOptions opts;
+    };
+    std::vector<Variant> variants;
+    variants.push_back({"all", samples_only});
+    fp::PlannerOptions v = samples_only;
+    v.adjust_iterations = 0;
+    variants.push_back({"no_pull_inside", v});
+    v = samples_only;
+    v.adjust_depth = 0.0;
+    variants.push_back({"no_pull_spread", v});
+    v = samples_only;
+    v.forward_sampling_bias = 0.0;
+    variants.push_back({"no_forward_sampling", v});
+    v = samples_only;
+    v.depth_balanced_selection = false;
+    variants.push_back({"no_depth_balance", v});
+    v = samples_only;
+    v.stall_samples = 0;
+    variants.push_back({"no_stall_stop", v});
+    v = samples_only;
+    v.safety.mode = fp::SafetyMode::kIndicator;
+    variants.push_back({"indicator_score", v});
+    v = samples_only;
+    v.test_points.score_margin = 0.04;
+    v.test_points.rbf_sigma = 0.10;
+    v.safety.edge_saturation = 0.06;
+    variants.push_back({"narrow_rbf_layout", v});
+    v = paper_opts;
+    v.time_budget_us = 1e9;
+    variants.push_back({"paper", v});
+    for (const Variant& var : variants) {
+      Outcome o;
+      Run(sub, false, var.opts, &o);
+      const std::string p = std::string("ablation.") + var.name + ".";
+      const std::string setting = std::to_string(n_ablation) + " stone maps, " +
+                                  std::to_string(var.opts.max_samples) + " samples, no time limit";
+      report.Add(p + "plan_cpu_time", o.cpu_us, "us", setting);
+      report.AddValue(p + "feasible_solved", o.feasible ? 100.0 * o.solved / o.feasible : 0.0, "%",
+                      static_cast<std::size_t>(o.feasible), setting);
+      report.AddValue(p + "mean_edge_distance", Mean(o.edge_m), "m", o.edge_m.size(), setting);
+      report.AddValue(p + "mean_corner_clearance", Mean(o.corner_m), "m", o.corner_m.size(), setting);
+    }
+  }
   report.AddRatio("footfall/paper time, stones", "footfall.stones.plan_time", "paper.stones.plan_time");
   report.AddRatio("footfall/paper edge distance, stones", "footfall.stones.edge_distance",
                   "paper.stones.edge_distance");
