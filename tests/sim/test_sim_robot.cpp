@@ -366,3 +366,20 @@ TEST(SimScene, TerrainBecomesGeomsAndBoxes) {
 
 }  // namespace
 }  // namespace footfall::sim
+
+namespace footfall::sim {
+namespace {
+
+TEST(SimRobot, FootBoxMatchesTheFootGeom) {
+  SimRobot robot(testing::FlatScenario());
+  for (int side = 0; side < 2; ++side) {
+    const Box b = FootBox("foot", side == 0 ? robot.truth().left_sole : robot.truth().right_sole);
+    const int g = mj_name2id(robot.model(), mjOBJ_GEOM, side == 0 ? "left_foot_geom" : "right_foot_geom");
+    const Eigen::Vector3d centre = Eigen::Map<const Eigen::Vector3d>(robot.data()->geom_xpos + 3 * g);
+    EXPECT_TRUE(b.pose.translation().isApprox(centre, 1e-9)) << side;
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(b.size[k], 2 * robot.model()->geom_size[3 * g + k], 1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace footfall::sim

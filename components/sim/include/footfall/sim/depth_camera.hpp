@@ -91,6 +91,17 @@ class DepthCamera {
   int last_boxes_cast_ = 0;
 };
 
+/// The robot's foot as a Box (0.22 x 0.12 x 0.03 m, its centre 0.015 m above the sole
+/// centre), from WorldState's sole pose: add it to the boxes to render when the camera
+/// should see the robot's own feet (a Kinect on the head does). Not a terrain box.
+inline Box FootBox(const std::string& name, const Eigen::Isometry3d& world_T_sole) {
+  Box b;
+  b.name = name;
+  b.pose = world_T_sole * Eigen::Translation3d(0.0, 0.0, 0.015);
+  b.size = Eigen::Vector3d(0.22, 0.12, 0.03);
+  return b;
+}
+
 /// A depth image in metres (NaN = no return) as 16UC1 millimetres, the Kinect's own
 /// format: rounded to the nearest mm, 0 = no return, clamped to 65535. Allocates only to
 /// size the output.

@@ -1,0 +1,182 @@
+#include "robot_component.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include "footfall/msg_conversion/geometry.hpp"
+#include "footfall/runtime/component_registry.hpp"
+
+namespace footfall::sim {
+
+namespace mc = footfall::msg_conversion;
+using footfall::msg::ControllerStatus;
+using footfall::msg::JointCommand;
+using footfall::msg::RobotState;
+using footfall::msg::WorldState;
+using runtime::QosProfile;
+
+namespace {
+
+/// A relative scenario path is looked up from the working directory, then from the
+/// source tree's launch_configs/scenarios (so `scenario: stepping_stones.yaml` works).
+std::string ResolveScenario(const std::string& path) {
+  namespace fs = std::filesystem;
+  if (fs::exists(path)) return path;
+  for (const fs::path base : {fs::path(FOOTFALL_SOURCE_DIR) / "launch_configs" / "scenarios",
+                              fs::path(FOOTFALL_SOURCE_DIR)}) {
+    if (fs::exists(base / path)) return (base / path).string();
+  }
+  return path;  // LoadScenario reports it missing
+}
+
+void ToWrenchMsg(const Wrench& w, geometry_msgs::msg::Wrench* m) {
+  m->force(mc::ToVector3Msg(w.force));
+  m->torque(mc::ToVector3Msg(w.torque));
+}
+
+}  // namespace
+
+RobotComponent::RobotComponent(const runtime::ComponentOptions& options) : Component(options) {
+  const std::string scenario_path = declare_parameter<std::string>(
+      "scenario", "flat.yaml", {"scenario file (relative: cwd, then launch_configs/scenarios)"});
+  const int trial = declare_parameter<int>("trial", 0, {"trial index: sensor noise seed = scenario seed + trial", 0, 1e6});
+  realtime_ = declare_parameter<bool>("realtime", false);
+  const double world_rate = declare_parameter<double>("world_rate_hz", 100.0, {"WorldState rate", 1.0, 500.0});
+  max_command_age_ = declare_parameter<int>("max_command_age_ticks", 5,
+                                            {"commands answering an older RobotState are stale", 1, 1000});
+  SimRobotOptions sim;
+  sim.kp = declare_parameter<double>("servo_kp", kServoKp, {"PD stiffness, N m/rad", 0.0, 1e6});
+  sim.kd = declare_parameter<double>("servo_kd", kServoKd, {"PD damping, N m s/rad", 0.0, 1e4});
+  sim.noise.joint_position_rad = declare_parameter<double>("noise_joint_position_rad", 0.0, {"encoder noise sd", 0.0, 0.1});
+  sim.noise.gyro_rad_s = declare_parameter<double>("noise_gyro_rad_s", 0.0, {"gyro noise sd", 0.0, 1.0});
+  sim.noise.accel_m_s2 = declare_parameter<double>("noise_accel_m_s2", 0.0, {"accelerometer noise sd", 0.0, 10.0});
+  sim.noise.ft_force_n = declare_parameter<double>("noise_ft_force_n", 0.0, {"F/T force noise sd", 0.0, 100.0});
+  sim.noise.ft_torque_nm = declare_parameter<double>("noise_ft_torque_nm", 0.0, {"F/T torque noise sd", 0.0, 10.0});
+
+  Scenario scenario = LoadScenario(ResolveScenario(scenario_path));
+  sim.noise.seed = scenario.seed + static_cast<std::uint64_t>(trial);
+  robot_ = std::make_unique<SimRobot>(scenario, sim);
+  world_every_ = std::max(1, static_cast<int>(std::lround(1.0 / (world_rate * kControlPeriod))));
+
+  if (realtime_ == false && context().sim_clock() == nullptr)
+    throw std::invalid_argument("lock-step robot (realtime: false) needs `clock: {type: sim}` in the launch config");
+
+  // The control loop's path: in-process, inline, pooled. DDS only if someone outside asks.
+  state_pub_ = create_publisher<RobotState>("/robot/state", QosProfile::BestEffort(1), 8);
+  world_pub_ = create_publisher<WorldState>("/sim/world", QosProfile::Reliable(1));
+  clock_pub_ = create_publisher<rosgraph_msgs::msg::Clock>("/clock", QosProfile::BestEffort(1), 4);
+  command_sub_ = create_subscription<JointCommand>(
+      "/robot/command", QosProfile::BestEffort(1),
+      [this](const std::shared_ptr<const JointCommand>& c) { OnCommand(c); }, {runtime::Delivery::kInline});
+  status_sub_ = create_subscription<ControllerStatus>(
+      "/controller/status", QosProfile::Reliable(1),
+      [this](const std::shared_ptr<const ControllerStatus>& s) { OnStatus(s); }, {runtime::Delivery::kInline});
+  if (realtime_) create_loop("physics", kControlPeriod, [this](const runtime::TickInfo&) { StepOnce(); });
+  logger()->info("scenario '{}' ({}), {} terrain boxes, {}", scenario.name, scenario.source, scenario.terrain.size(),
+                 realtime_ ? "real time" : "lock-step");
+}
+
+RobotComponent::~RobotComponent() { OnStop(); }
+
+void RobotComponent::OnCommand(const std::shared_ptr<const JointCommand>& cmd) {
+  // Validate before the robot acts: a command must answer a recent state and be finite.
+  if (cmd->tick() + static_cast<std::uint64_t>(max_command_age_) < robot_->tick()) {
+    ++stale_;
+    if (stale_ == 1 || stale_ % 1000 == 0)
+      logger()->warn("stale JointCommand for tick {} at tick {} ({} so far): ignored", cmd->tick(), robot_->tick(), stale_);
+    return;
+  }
+  if (cmd->mode() > 2) {
+    ++rejected_;
+    logger()->warn("JointCommand mode {} is not 0, 1 or 2: refused", cmd->mode());
+    return;
+  }
+  JointTargets t;
+  t.mode = static_cast<CommandMode>(cmd->mode());
+  for (int i = 0; i < kNumJoints; ++i) {
+    t.position[i] = cmd->position()[i];
+    t.velocity[i] = cmd->velocity()[i];
+    t.torque[i] = cmd->torque()[i];
+  }
+  if (!robot_->SetCommand(t)) {
+    ++rejected_;
+    if (rejected_ == 1 || rejected_ % 1000 == 0)
+      logger()->warn("non-finite JointCommand refused ({} so far); the previous command stays", rejected_);
+    return;
+  }
+  ++applied_;
+}
+
+void RobotComponent::OnStatus(const std::shared_ptr<const ControllerStatus>& s) {
+  status_ = *s;
+  status_stamp_ = mc::FromTimeMsg(s->header().stamp());
+  has_status_ = true;
+}
+
+void RobotComponent::StepOnce() {
+  if (has_status_) {
+    // Gait-triggered events need the swing fraction now, from the last status.
+    GaitInfo g;
+    g.step = static_cast<int>(status_.step_index());
+    g.phase = status_.phase() == 1 ? GaitPhase::kSwing : GaitPhase::kDoubleSupport;
+    const double elapsed = status_.phase_elapsed_s() + (robot_->time() - status_stamp_);
+    g.fraction = status_.phase_duration_s() > 0 ? std::clamp(elapsed / status_.phase_duration_s(), 0.0, 1.0) : 0.0;
+    robot_->SetGaitInfo(g);
+  }
+  robot_->Step();
+  if (auto* sim = context().sim_clock()) {
+    sim->Advance(runtime::Time::FromSeconds(robot_->time()));
+    auto c = clock_pub_->Borrow();
+    c->clock(mc::ToTimeMsg(robot_->time()));
+    clock_pub_->Publish(std::move(c));
+  }
+  PublishState();
+  if (robot_->tick() % static_cast<std::uint64_t>(world_every_) == 0) PublishWorld();
+}
+
+void RobotComponent::PublishState() {
+  const RobotSensors& s = robot_->sensors();
+  auto m = state_pub_->Borrow();
+  m->header().stamp(mc::ToTimeMsg(s.stamp_s));
+  if (m->header().frame_id().empty()) m->header().frame_id("pelvis");
+  m->tick(s.tick);
+  for (int i = 0; i < kNumJoints; ++i) {
+    m->joint_position()[i] = s.joint_position[i];
+    m->joint_velocity()[i] = s.joint_velocity[i];
+    m->joint_effort()[i] = s.joint_effort[i];
+  }
+  m->imu_orientation(mc::ToQuaternionMsg(s.imu_orientation));
+  m->imu_angular_velocity(mc::ToVector3Msg(s.imu_angular_velocity));
+  m->imu_linear_acceleration(mc::ToVector3Msg(s.imu_linear_acceleration));
+  ToWrenchMsg(s.left_ankle_wrench, &m->left_ankle_wrench());
+  ToWrenchMsg(s.right_ankle_wrench, &m->right_ankle_wrench());
+  state_pub_->Publish(std::move(m));
+}
+
+void RobotComponent::PublishWorld() {
+  const GroundTruth& t = robot_->truth();
+  auto w = std::make_shared<WorldState>();
+  w->header().stamp(mc::ToTimeMsg(t.stamp_s));
+  w->header().frame_id("world");
+  const auto& boxes = robot_->boxes();
+  w->boxes().reserve(boxes.size());
+  for (const Box& b : boxes) {
+    footfall::msg::dds_::TerrainBox_ tb;
+    tb.name(b.name);
+    tb.pose(mc::ToPoseMsg(b.pose));
+    tb.size(mc::ToVector3Msg(b.size));
+    tb.forbidden(b.forbidden);
+    w->boxes().push_back(std::move(tb));
+  }
+  w->pelvis(mc::ToPoseMsg(t.pelvis));
+  w->camera(mc::ToPoseMsg(t.camera_optical));
+  w->left_foot(mc::ToPoseMsg(t.left_sole));
+  w->right_foot(mc::ToPoseMsg(t.right_sole));
+  w->com(mc::ToPointMsg(t.com));
+  w->step_events(static_cast<std::uint32_t>(robot_->events_fired()));
+  world_pub_->Publish(std::shared_ptr<const WorldState>(std::move(w)));
+}
+
+}  // namespace footfall::sim
+
+FOOTFALL_REGISTER_COMPONENT(footfall::sim::RobotComponent)

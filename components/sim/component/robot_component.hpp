@@ -1,0 +1,54 @@
+// The `robot` component (motion host): the simulated biped. Each control period it steps
+// the physics, publishes RobotState on the control loop's zero-copy path, applies the
+// newest JointCommand, drives the simulated clock, and publishes WorldState (terrain box
+// poses and truth) at a lower rate for the camera, VIO and the judge.
+//
+// Driven either by a lock-step driver (the scenario runner calls StepOnce(); param
+// `realtime: false`, the default), or by its own 500 Hz periodic loop (`realtime: true`).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "footfall/runtime/component.hpp"
+#include "footfall/sim/sim_robot.hpp"
+
+namespace footfall::sim {
+
+class RobotComponent : public runtime::Component {
+ public:
+  explicit RobotComponent(const runtime::ComponentOptions& options);
+  ~RobotComponent() override;
+
+  /// One control period: physics, RobotState (its inline subscribers run now), clock,
+  /// WorldState when due.
+  void StepOnce();
+
+  const SimRobot& robot() const { return *robot_; }
+  /// Commands refused (non-finite, wrong size) or stale (answering an old tick).
+  std::uint64_t commands_rejected() const { return rejected_; }
+  std::uint64_t commands_stale() const { return stale_; }
+  std::uint64_t commands_applied() const { return applied_; }
+
+ private:
+  void OnCommand(const std::shared_ptr<const footfall::msg::JointCommand>& cmd);
+  void OnStatus(const std::shared_ptr<const footfall::msg::ControllerStatus>& status);
+  void PublishState();
+  void PublishWorld();
+
+  std::unique_ptr<SimRobot> robot_;
+  bool realtime_ = false;
+  int world_every_ = 5;      // publish WorldState every N control periods
+  int max_command_age_ = 5;  // ticks
+  std::uint64_t rejected_ = 0, stale_ = 0, applied_ = 0;
+  double status_stamp_ = 0.0;
+  footfall::msg::ControllerStatus status_;
+  bool has_status_ = false;
+  std::shared_ptr<runtime::Publisher<footfall::msg::RobotState>> state_pub_;
+  std::shared_ptr<runtime::Publisher<footfall::msg::WorldState>> world_pub_;
+  std::shared_ptr<runtime::Publisher<rosgraph_msgs::msg::Clock>> clock_pub_;
+  std::shared_ptr<runtime::Subscription<footfall::msg::JointCommand>> command_sub_;
+  std::shared_ptr<runtime::Subscription<footfall::msg::ControllerStatus>> status_sub_;
+};
+
+}  // namespace footfall::sim
