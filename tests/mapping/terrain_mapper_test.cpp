@@ -498,6 +498,32 @@ TEST(TerrainMapper, SeededStoneFieldsAreFound) {
   EXPECT_EQ(stray, 0) << "regions off every stone, of " << regions;
 }
 
+TEST(TerrainMapper, AOneDegreeAttitudeErrorStillGivesOneLevelRegionPerStone) {
+  // The VIO's roll and pitch are off by 1 deg each: the scene tilts by 1.4 deg in the
+  // levelled frame, within the 3 deg cone; the stones stay separate regions.
+  MapperOptions o;
+  o.floor_policy = FloorPolicy::kForbidLowest;
+  TerrainMapper mapper(o);
+  sim::DepthCameraModel model;
+  sim::DepthCamera camera(model);
+  Shot shot;
+  camera.Render(kStones, CameraPose(), &shot.depth);
+  Eigen::Isometry3d wrong = CameraPose();
+  wrong.linear() = (Eigen::AngleAxisd(M_PI / 180, Eigen::Vector3d::UnitX()) *
+                    Eigen::AngleAxisd(M_PI / 180, Eigen::Vector3d::UnitY())).toRotationMatrix() *
+                   wrong.linear();
+  mapper.Process(FrameOf(shot.depth, camera.model()), wrong, &shot.map);
+  ASSERT_EQ(shot.map.status, MapStatus::kOk) << Describe(shot.map);
+  EXPECT_EQ(shot.map.geometry.regions.size(), kStones.size() - 1) << Describe(shot.map);
+  for (std::size_t i = 1; i < kStones.size(); ++i) {
+    const Eigen::Vector3d c = kStones[i].pose.translation();
+    const auto* r = Nearest(shot.map, c.x(), c.y());
+    ASSERT_NE(r, nullptr);
+    EXPECT_LT(std::hypot(r->centroid.x() - c.x(), r->centroid.y() - c.y()), 0.04) << kStones[i].name;
+    EXPECT_LT(r->SlopeRad(), 3.0 * M_PI / 180) << kStones[i].name;
+  }
+}
+
 TEST(TerrainMapper, SameSeedSameMap) {
   TerrainMapper m1, m2;
   Shot a, b;
