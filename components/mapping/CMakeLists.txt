@@ -15,6 +15,7 @@ add_library(footfall_mapping STATIC
   src/mapper_options.cpp
   src/octree_builder.cpp
   src/plane_segmenter.cpp
+  src/point_cloud_packing.cpp
   src/pose_interpolation.cpp
   src/pose_jump_check.cpp
   src/region_splitter.cpp

@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <vector>
 
 #include "footfall/mapping/crop.hpp"
+#include "footfall/mapping/point_cloud_packing.hpp"
 
 namespace footfall::mapping {
 namespace {
@@ -86,6 +88,22 @@ TEST(CropToRegionOfInterest, KeepsExactlyThePointsInside) {
   PointSet out;
   EXPECT_EQ(CropToRegionOfInterest(in, RegionOfInterest{}, &out), 2u);
   EXPECT_FLOAT_EQ(out.x[1], 1.99f);
+}
+
+TEST(PackPointsXyz32, InterleavesFloat32) {
+  PointSet p;
+  p.Reserve(2);
+  p.x[0] = 1.f; p.y[0] = 2.f; p.z[0] = 3.f;
+  p.x[1] = -1.f; p.y[1] = 0.5f; p.z[1] = 0.25f;
+  p.size = 2;
+  std::vector<std::uint8_t> data;
+  PackPointsXyz32(p, &data);
+  ASSERT_EQ(data.size(), 24u);
+  float f[6];
+  std::memcpy(f, data.data(), 24);
+  EXPECT_EQ(f[1], 2.f);
+  EXPECT_EQ(f[3], -1.f);
+  EXPECT_EQ(f[5], 0.25f);
 }
 
 }  // namespace
