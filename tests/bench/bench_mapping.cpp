@@ -4,6 +4,7 @@
 // another, pcl::EuclideanClusterExtraction per plane, OcTree::updateNode per traversable
 // point), in the same run, one thread.
 #include <octomap/OcTree.h>
+#include <opencv2/core.hpp>
 #include <pcl/ModelCoefficients.h>
 #include <pcl/filters/crop_box.h>
 #include <pcl/filters/extract_indices.h>
@@ -246,6 +247,10 @@ int main(int argc, char** argv) {
       argc, argv,
       "bench_mapping: terrain mapper stages on 512x512 sim-camera frames, 1 cm and 0.5 cm "
       "narrow path, against the straightforward PCL pipeline");
+  // One core: OpenCV's parallel_for (morphology, connected components) would otherwise use
+  // both vCPUs and hide time from the thread-CPU rows. PCL's OpenMP: run with
+  // OMP_NUM_THREADS=1 (read when the library loads, too late to set here).
+  cv::setNumThreads(1);
   const int n = args.quick ? 6 : 100;
   const int n_ref = args.quick ? 2 : 30;
   bench::BenchReport report("bench_mapping (one thread, ms per frame)");
