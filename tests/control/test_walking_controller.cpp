@@ -286,6 +286,45 @@ TEST(WalkingController, RequestsOncePerSingleSupportAndTakesStanceRelativePlans)
   EXPECT_FALSE(loop.controller.SetPlanFromRequest(99999, &s, 1, loop.t));
 }
 
+// An answer that arrives after a landing (an unasked revision during double support, or a
+// slow planner): the steps already walked are dropped, the rest apply.
+TEST(WalkingController, LateAnswerDropsTheStepsAlreadyLanded) {
+  Loop loop;
+  loop.RunUntil(1.0);
+  const auto plan = StraightWalk(6, 0.21);
+  ASSERT_TRUE(loop.controller.SetPlan(plan, loop.t));
+  FootstepRequestInfo req;
+  bool asked = false;
+  loop.RunUntil(5.0, [&](double t) {
+    if (!asked && loop.controller.FootstepRequestNeeded(t) && loop.controller.signals().completed_steps == 1) {
+      req = loop.controller.MakeFootstepRequest(t);  // during the swing of step 1 (right foot)
+      asked = true;
+    }
+    if (asked && loop.controller.buffer().completed_steps() == 2) return;
+  });
+  ASSERT_TRUE(asked);
+  // Step 1 has landed meanwhile. Answer relative to the request's stance (left foot at x =
+  // 0.21): right at +0.21 (landed), left at +0.42 moved 5 cm out, right at +0.63.
+  ASSERT_GE(loop.controller.buffer().completed_steps(), 2);
+  ASSERT_LT(loop.controller.buffer().completed_steps(), 4);
+  const int landed_since = loop.controller.buffer().completed_steps() - 1;
+  Footstep steps[4];
+  Side side = Side::kRight;
+  for (int i = 0; i < 4; ++i) {
+    steps[i].side = side;
+    steps[i].pose.position = Eigen::Vector3d(0.21 * (i + 1), side == Side::kRight ? -0.2 : 0.0, 0.0);
+    side = Other(side);
+  }
+  steps[1].pose.position.y() += 0.05;
+  const ChangeResult r = loop.controller.SetPlanFromRequest(req.seq, steps, 4, loop.t);
+  ASSERT_TRUE(r) << r.reason;
+  EXPECT_EQ(loop.controller.buffer().size(), 4 - landed_since);
+  // All four landed: refused as stale.
+  loop.RunUntil(12.0);
+  EXPECT_FALSE(loop.controller.SetPlanFromRequest(req.seq, steps, 2, loop.t));
+  EXPECT_EQ(loop.not_ok, 0);
+}
+
 TEST(WalkingController, TickDoesNotAllocate) {
   Loop loop;
   loop.RunUntil(0.5);

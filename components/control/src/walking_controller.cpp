@@ -355,19 +355,25 @@ ChangeResult WalkingController::SetPlanFromRequest(std::uint32_t request_seq, co
     if (r.seq == request_seq && r.completed >= 0) rec = &r;
   if (!rec)
     return AfterChange(ChangeResult::Refuse("plan answers unknown request_seq %u", request_seq), t);
-  if (rec->completed != buffer_.completed_steps())
-    return AfterChange(ChangeResult::Refuse("stale plan: request %u was made %d step(s) ago", request_seq,
-                                            buffer_.completed_steps() - rec->completed), t);
-  if (count < 0 || count > StepDataBuffer::kCapacity)
+  // Steps that have landed since the request are history: plan step i is buffer step
+  // (completed at request + i), so drop the first `landed` of them.
+  const int landed = buffer_.completed_steps() - rec->completed;
+  if (landed >= count && count > 0)
+    return AfterChange(ChangeResult::Refuse("stale plan: all %d steps of request %u have landed", count,
+                                            request_seq), t);
+  const int first = count > 0 ? landed : 0;
+  if (count > StepDataBuffer::kCapacity)
     return AfterChange(ChangeResult::Refuse("plan has %d steps; the buffer holds 0 to %d", count,
                                             StepDataBuffer::kCapacity), t);
   std::array<Footstep, StepDataBuffer::kCapacity> world;
-  for (int i = 0; i < count; ++i) {
-    world[i] = steps_rel[i];
-    world[i].pose = Compose(rec->stance, steps_rel[i].pose);
+  for (int i = first; i < count; ++i) {
+    Footstep& w = world[i - first];
+    w = steps_rel[i];
+    w.pose = Compose(rec->stance, steps_rel[i].pose);
     if (std::isfinite(steps_rel[i].terrain_max_z))
-      world[i].terrain_max_z = rec->stance.position.z() + steps_rel[i].terrain_max_z;
+      w.terrain_max_z = rec->stance.position.z() + steps_rel[i].terrain_max_z;
   }
+  count -= first;
   return SetPlan(world.data(), count, t);
 }
 

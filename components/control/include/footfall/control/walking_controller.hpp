@@ -130,9 +130,11 @@ class WalkingController {
   ChangeResult SetPlan(const std::vector<Footstep>& steps, double t) {
     return SetPlan(steps.data(), static_cast<int>(steps.size()), t);
   }
-  /// The planner's answer: steps relative to the stance sole of request `request_seq`
-  /// (x forward, y left of that sole, yaw relative). Refused if the request is unknown or a
-  /// step has landed since it was made.
+  /// The planner's answer (or an unasked revision): steps relative to the stance sole of
+  /// request `request_seq` (x forward, y left of that sole, yaw relative); steps[0] is the
+  /// landing that was next when the request was made. Steps that have landed since are
+  /// dropped; refused if the request is unknown (only the last 8 are kept) or all its steps
+  /// have landed.
   ChangeResult SetPlanFromRequest(std::uint32_t request_seq, const Footstep* steps_rel, int count,
                                   double t);
   /// Changes one buffered step (0 = next landing).
