@@ -81,6 +81,24 @@ TEST_F(StepDataBufferTest, ZmpReferenceShiftsToStanceThenFollowsSteps) {
   EXPECT_NEAR(y, 0.0, 1e-12);
 }
 
+// The support height (which the CoM height follows) steps up with the footholds, smoothly
+// (smoothstep: zero slope at both ends of the double support).
+TEST_F(StepDataBufferTest, SupportHeightFollowsTheFootholdsSmoothly) {
+  auto plan = StraightWalk(3, 0.25);
+  for (auto& s : plan) s.pose.position.z() = 0.1;  // onto a 10 cm platform
+  ASSERT_TRUE(buffer.SetPlan(plan.data(), 3, 0.0));
+  // Step 0 (left) lands at 1.0 s; double support 1.0-1.2 s moves onto it.
+  double z[3];
+  buffer.FillZmpReference(0.9, 0.0, 1, nullptr, nullptr, z);
+  EXPECT_NEAR(z[0], 0.0, 1e-12);  // still on the right foot at the floor
+  buffer.FillZmpReference(1.1, 0.0, 1, nullptr, nullptr, z);
+  EXPECT_NEAR(z[0], 0.05, 1e-12);  // half-way
+  buffer.FillZmpReference(1.0, 0.001, 3, nullptr, nullptr, z);
+  EXPECT_LT(z[2] - z[0], 1e-4);  // flat start: ~ 3 (t/T)^2 h
+  buffer.FillZmpReference(1.5, 0.0, 1, nullptr, nullptr, z);
+  EXPECT_NEAR(z[0], 0.1, 1e-12);
+}
+
 TEST_F(StepDataBufferTest, AdvancePopsLandedStepsAndStopsAtTheEnd) {
   const auto plan = StraightWalk(2, 0.2);
   ASSERT_TRUE(buffer.SetPlan(plan.data(), 2, 0.0));
