@@ -1,5 +1,7 @@
 #include "footfall/mapping/region_splitter.hpp"
 
+#include "mat_over.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
@@ -16,7 +18,11 @@ void RegionSplitter::Run(const VoxelCloud& cloud, const std::vector<PlaneSegment
   const std::size_t np = planes.size();
   if (plane_voxels_.size() < np) plane_voxels_.resize(np);
   bbox_.assign(np, cv::Rect());
-  std::vector<int> x0(np, g.width), y0(np, g.height), x1(np, -1), y1(np, -1);
+  x0_.assign(np, g.width);
+  y0_.assign(np, g.height);
+  x1_.assign(np, -1);
+  y1_.assign(np, -1);
+  std::vector<int>&x0 = x0_, &y0 = y0_, &x1 = x1_, &y1 = y1_;
   for (std::size_t p = 0; p < np; ++p) plane_voxels_[p].clear();
   for (std::size_t i = 0; i < cloud.points.size; ++i) {
     const int l = label[i];
@@ -46,7 +52,9 @@ void RegionSplitter::Run(const VoxelCloud& cloud, const std::vector<PlaneSegment
     const int rx = std::max(0, x0[p] - pad), ry = std::max(0, y0[p] - pad);
     const int rw = std::min(g.width, x1[p] + pad + 1) - rx;
     const int rh = std::min(g.height, y1[p] + pad + 1) - ry;
-    mask_.create(rh, rw, CV_8U);
+    mask_ = MatOver(&mask_mem_, rh, rw, CV_8U);
+    closed_ = MatOver(&closed_mem_, rh, rw, CV_8U);
+    labels_ = MatOver(&labels_mem_, rh, rw, CV_32S);
     mask_.setTo(0);
     for (std::int32_t i : plane_voxels_[p]) {
       const int c = cloud.cell[i];
@@ -193,7 +201,8 @@ void RegionSplitter::MergeTouching(const GridGeometry& g, const MapperOptions& o
   // Rebuild: one candidate per root, cells deduplicated.
   stamp_.assign(g.cells(), -1);
   merged_.clear();
-  std::vector<std::int32_t> slot(n, -1);
+  slot_.assign(n, -1);
+  std::vector<std::int32_t>& slot = slot_;
   for (std::size_t k = 0; k < n; ++k) {
     const std::int32_t r = find(static_cast<std::int32_t>(k));
     if (slot[r] < 0) {

@@ -1,5 +1,7 @@
 #include "footfall/mapping/terrain_grid_builder.hpp"
 
+#include "mat_over.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -144,7 +146,8 @@ void TerrainGridBuilder::Build(const VoxelCloud& cloud, const std::vector<PlaneS
     }
     // Mask with a one-cell empty border: the grid's outside counts as an edge.
     const int mw = x1 - x0 + 3, mh = y1 - y0 + 3;
-    mask_.create(mh, mw, CV_8U);
+    mask_ = MatOver(&mask_mem_, mh, mw, CV_8U);
+    dist_ = MatOver(&dist_mem_, mh, mw, CV_32F);
     mask_.setTo(0);
     for (std::int32_t c : rc.cells) {
       if (grid.region[c] != static_cast<std::int16_t>(k)) continue;

@@ -66,6 +66,9 @@ class RegionSplitter {
   std::vector<std::int32_t> stamp_;   // per cell, dedupes merged cells
   std::vector<RegionCandidate> merged_;
   cv::Mat mask_, closed_, labels_, comp_stats_, comp_centroids_, kernel_;
+  std::vector<std::uint64_t> mask_mem_, closed_mem_, labels_mem_;  // behind the three Mats
+  std::vector<int> x0_, y0_, x1_, y1_;                              // plane bounding boxes
+  std::vector<std::int32_t> slot_;
   int kernel_size_ = -1;
 };
 

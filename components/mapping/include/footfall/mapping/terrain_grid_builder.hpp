@@ -40,6 +40,7 @@ class TerrainGridBuilder {
   std::vector<std::int16_t> remap_;
   std::vector<char> forbidden_;
   cv::Mat mask_, dist_;
+  std::vector<std::uint64_t> mask_mem_, dist_mem_;  // behind the two Mats
   std::vector<std::vector<cv::Point>> contours_;
   std::vector<cv::Point> approx_;
 };
