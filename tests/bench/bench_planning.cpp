@@ -230,6 +230,9 @@ int main(int argc, char** argv) {
     v.adjust_depth = 0.0;
     variants.push_back({"no_pull_spread", v});
     v = samples_only;
+    v.adjust_max_yaw = 0.0;
+    variants.push_back({"no_yaw_square", v});
+    v = samples_only;
     v.forward_sampling_bias = 0.0;
     variants.push_back({"no_forward_sampling", v});
     v = samples_only;

@@ -49,15 +49,22 @@ bool FootholdAdjustment::PullInside(Footstep* q, Heading* hq, const terrain::Ste
     const double ux = gx / n, uy = gy / n;
     if (it == 0 && options_.adjust_max_yaw > 0.0) {
       // Square the sole to the nearest edge (its normal is u): of the four headings
-      // parallel or perpendicular to u, the one nearest the sampled yaw, if near enough.
-      const double quarter = 0.5 * M_PI;
-      const double base = std::atan2(uy, ux);
-      const double k = std::round((yaw - base) / quarter);
-      const double dyaw = std::remainder(base + k * quarter - yaw, 2.0 * M_PI);
-      if (std::abs(dyaw) <= options_.adjust_max_yaw) {
-        yaw += dyaw;
-        c = std::cos(yaw);
-        s = std::sin(yaw);
+      // +-u, +-u_perp, the one nearest the sampled heading, if within adjust_max_yaw.
+      const double cand[4][2] = {{ux, uy}, {-ux, -uy}, {-uy, ux}, {uy, -ux}};
+      int best = 0;
+      double best_dot = -2.0;
+      for (int k = 0; k < 4; ++k) {
+        const double d = cand[k][0] * c + cand[k][1] * s;
+        if (d > best_dot) {
+          best_dot = d;
+          best = k;
+        }
+      }
+      if (best_dot >= std::cos(options_.adjust_max_yaw)) {
+        const double nc = cand[best][0], ns = cand[best][1];
+        yaw += std::atan2(c * ns - s * nc, c * nc + s * ns);
+        c = nc;
+        s = ns;
         turned = true;
       }
     }

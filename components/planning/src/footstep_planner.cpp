@@ -208,9 +208,24 @@ int FootstepPlanner::GrowAndSelect(const Footstep& root, int steps_wanted, const
     Heading h_rand;
     Footstep q_rand = region_.RandomFootstep(q_sup, h_sup, dir.fx, dir.fy, rng_, &h_rand);  // 4
     Validity v = validity_.Test(&q_rand, h_rand, q_sup, h_sup, map);            // line 5
-    if (v != Validity::kValid && v != Validity::kSolesOverlap && options_.adjust_iterations > 0 &&
-        adjustment_.PullInside(&q_rand, &h_rand, map, rng_.Uniform(0.0, options_.adjust_depth)) && region_.Contains(q_sup, h_sup, q_rand)) {
-      v = validity_.Test(&q_rand, h_rand, q_sup, h_sup, map);  // Footfall: the pulled-in sample
+    if (v != Validity::kValid && v != Validity::kSolesOverlap && options_.adjust_iterations > 0) {
+      // Footfall: pull the sample inside its stone, aiming a random depth in; if that
+      // overshoots (a narrow stone), once more aiming just inside.
+      const double depth = rng_.Uniform(0.0, options_.adjust_depth);
+      const Footstep drawn = q_rand;
+      const Heading drawn_h = h_rand;
+      if (adjustment_.PullInside(&q_rand, &h_rand, map, depth) &&
+          region_.Contains(q_sup, h_sup, q_rand)) {
+        v = validity_.Test(&q_rand, h_rand, q_sup, h_sup, map);
+      }
+      if (v != Validity::kValid && depth > 0.0) {
+        q_rand = drawn;
+        h_rand = drawn_h;
+        if (adjustment_.PullInside(&q_rand, &h_rand, map, 0.0) &&
+            region_.Contains(q_sup, h_sup, q_rand)) {
+          v = validity_.Test(&q_rand, h_rand, q_sup, h_sup, map);
+        }
+      }
       if (v == Validity::kValid) ++adjusted_;
     }
     if (v != Validity::kValid) {

@@ -98,7 +98,7 @@ struct PlannerOptions {
   double max_adjustment = 0.12;  ///< m, largest total pull, >= 0
   double adjust_depth = 0.04;    ///< m, pulled samples aim for a clearance drawn uniformly
                                  ///< in [0, adjust_depth] beyond min_edge_distance, >= 0
-  double adjust_max_yaw = 0.0;   ///< rad, largest turn that squares the sole to the nearest
+  double adjust_max_yaw = 0.15;  ///< rad, largest turn that squares the sole to the nearest
                                  ///< edge during the pull (0 = keep the sampled yaw), >= 0
 
   double min_edge_distance = 0.01;  ///< m, each validity point this far inside its region
