@@ -4,7 +4,8 @@
 //   DepthToPoints -> CropToRegionOfInterest -> VoxelDownsampler -> HorizontalPlaneSegmenter
 //   -> RegionSplitter -> TerrainGridBuilder -> OctreeBuilder
 // A TerrainMapper keeps every buffer between frames; after the first frames of a given
-// size it does not grow them (OctoMap still allocates its nodes).
+// size it does not grow them (small allocations remain: OpenCV scratch, region outlines).
+// One mapper per thread: Process is not thread-safe.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -70,9 +71,10 @@ struct TerrainMap {
   MapStatus status = MapStatus::kBadFrame;
   std::string empty_reason;             ///< "" iff status == kOk
   std::uint32_t frame_seq = 0;          ///< frames processed by this mapper, from 1
-  /// OcTree::writeBinaryData of the traversable voxels: octomap_msgs/Octomap.data with
-  /// binary = true, id = octomap_id, resolution = octomap_resolution. An empty tree's
-  /// stream when the map is empty (or build_octree is off: then empty bytes).
+  /// OcTree::writeBinaryData of the traversable voxels (written by OctreeBuilder::Encode,
+  /// byte-identical): octomap_msgs/Octomap.data with binary = true, id = octomap_id,
+  /// resolution = octomap_resolution. Empty (an empty tree's stream) when the map is empty
+  /// or build_octree is off.
   std::vector<std::int8_t> octomap_data;
   std::string octomap_id = "OcTree";
   double octomap_resolution = 0.01;     ///< m
