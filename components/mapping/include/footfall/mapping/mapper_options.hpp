@@ -80,7 +80,7 @@ struct MapperOptions {
   double floor_min_area_m2 = 0.05;  ///< kForbidLowest: the lowest plane must be this large, m^2
 
   // --- Outputs ---------------------------------------------------------------------------
-  bool build_octree = true;      ///< build the octomap::OcTree and its binary form
+  bool build_octree = true;      ///< write the OcTree's binary stream (TerrainMap::octomap_data)
   bool keep_traversable_points = true;  ///< copy the traversable voxels out (PointCloud2)
 
   /// "" when every field is valid, else a message naming the first bad field and its value.
