@@ -136,7 +136,7 @@ int main(int argc, char** argv) {
   const std::string walk = std::to_string(walks) + " walks of " + std::to_string(steps) +
                            " steps of 0.21 m / 0.7 s on the fake LIPM robot";
   report.Add("tick", s.tick, "us",
-             "whole Tick(): preview T=2ms N=800 x2, swing, estimator, stabiliser, 3-iteration pelvis fix + 2 leg IK; " + walk);
+             "whole Tick(): preview T=2ms N=800 x2 with swing-leg ZMP compensation, swing, estimator, stabiliser, 3-iteration pelvis fix + 2 leg IK; " + walk);
   report.Add("replan_mid_swing", s.replan, "us",
              "ModifyStep(0) mid-swing: validation + buffer change + quintic swing regeneration; " + walk);
   report.Add("part_preview", s.preview, "us", "ZMP reference rebuilt from the buffer (2 x 801 samples) + preview update, both axes");

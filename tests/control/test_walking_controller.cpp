@@ -41,6 +41,8 @@ struct Loop {
     // only wind up to their limits here.
     o.stabiliser.ankle_admittance = 0.0;
     o.stabiliser.force_admittance = 0.0;
+    // Its ZMP is the cart-table's (no swing-leg dynamics), so no swing-leg compensation.
+    o.swing_zmp_gain = 0.0;
     return o;
   }
   // Runs until t_end; `each(t)` runs before every tick.

@@ -73,6 +73,8 @@ std::string WalkingControllerOptions::Validate() const {
       << standing_request_period_s;
   else if (!(height_settle_s > 0.0))
     s << "WalkingControllerOptions.height_settle_s must be > 0, got " << height_settle_s;
+  else if (!(std::isfinite(swing_zmp_gain) && swing_zmp_gain >= 0.0 && swing_zmp_gain <= 0.02))
+    s << "WalkingControllerOptions.swing_zmp_gain must be in [0, 0.02] s^2, got " << swing_zmp_gain;
   else if (pelvis_iterations < 0 || pelvis_iterations > 20)
     s << "WalkingControllerOptions.pelvis_iterations must be in [0, 20], got " << pelvis_iterations;
   else if (!start_position.allFinite())
@@ -191,6 +193,8 @@ JointTargets WalkingController::Tick(const SensorInput& in, double t) {
   // Preview control on the reference rebuilt from the buffer (Nishiwaki and Kagami 2006).
   const int n = preview_.preview_steps() + 1;
   buffer_.FillZmpReference(t, dt_, n, ref_x_.data(), ref_y_.data(), ref_z_.data());
+  const Eigen::Vector2d zmp_ref(ref_x_[0], ref_y_[0]);
+  CompensateSwingZmp(t, n);
   preview_.Update(ref_x_.data(), ref_y_.data());
   const Kinematic1d h = height_.Eval(t);
   Eigen::Vector3d com_ref, com_vel_ref;
@@ -214,7 +218,7 @@ JointTargets WalkingController::Tick(const SensorInput& in, double t) {
   StabiliserInput si;
   si.com_ref = com_ref;
   si.com_vel_ref = com_vel_ref;
-  si.zmp_ref << ref_x_[0], ref_y_[0];
+  si.zmp_ref = zmp_ref;
   si.com = est.com;
   si.com_vel = est.com_velocity;
   si.zmp = est.zmp_valid ? est.zmp : si.zmp_ref;
@@ -312,6 +316,43 @@ JointTargets WalkingController::Tick(const SensorInput& in, double t) {
   g.completed_steps = buffer_.completed_steps();
   g.buffered_steps = buffer_.size();
   return out;
+}
+
+void WalkingController::CompensateSwingZmp(double t, int n) {
+  const double kappa = options_.swing_zmp_gain;
+  if (kappa <= 0.0) return;
+  const double b = options_.swing.horizontal_begin, e = options_.swing.horizontal_end;
+  FootPose lift[2] = {buffer_.foot(Side::kLeft), buffer_.foot(Side::kRight)};
+  const double t_end = t + (n - 1) * dt_;
+  for (int k = 0; k < buffer_.size(); ++k) {
+    const Footstep& s = buffer_.step(k);
+    const double ts = buffer_.step_start_time(k);
+    if (ts > t_end) break;
+    if (k == 0 && swing_active_) {
+      // The swing under way, retargets included: its own acceleration.
+      const int j1 = std::min(n - 1, static_cast<int>((swing_.touchdown_time() - t) / dt_));
+      for (int j = 0; j <= j1; ++j) {
+        const Eigen::Vector3d a = swing_.Eval(t + j * dt_).acceleration;
+        ref_x_[j] -= kappa * a.x();
+        ref_y_[j] -= kappa * a.y();
+      }
+    } else {
+      // A planned swing: the rest-to-rest quintic's acceleration, D (60 s - 180 s^2 +
+      // 120 s^3) / T_h^2 over its horizontal window.
+      const double h0 = ts + b * s.single_support_s, h1 = ts + e * s.single_support_s;
+      const double th = h1 - h0;
+      const Eigen::Vector2d d = (s.pose.position - lift[Index(s.side)].position).head<2>() * (kappa / (th * th));
+      const int j0 = std::max(0, static_cast<int>(std::ceil((h0 - t) / dt_)));
+      const int j1 = std::min(n - 1, static_cast<int>((h1 - t) / dt_));
+      for (int j = j0; j <= j1; ++j) {
+        const double u = (t + j * dt_ - h0) / th;
+        const double shape = u * (60.0 + u * (-180.0 + u * 120.0));
+        ref_x_[j] -= shape * d.x();
+        ref_y_[j] -= shape * d.y();
+      }
+    }
+    lift[Index(s.side)] = s.pose;
+  }
 }
 
 ChangeResult WalkingController::AfterChange(const ChangeResult& r, double t) {

@@ -43,6 +43,11 @@ struct WalkingControllerOptions {
   /// Time to bring the CoM from its initial height to preview.com_height, s.
   double height_settle_s = 1.0;
   int pelvis_iterations = 3;         ///< fixed-point iterations of the pelvis fix
+  /// Swing-leg ZMP compensation kappa, s^2: the cart-table ZMP reference is lowered by
+  /// kappa times the swing foot's horizontal acceleration (the multi-body ZMP shift the
+  /// cart-table model ignores: a leg accelerating below the CoM pushes the ZMP its way,
+  /// sum_i m_i (z_c - z_i) x_i'' / (M g)). 0 = off. docs/control.md for the value.
+  double swing_zmp_gain = 0.003;
   /// Mid-feet position (x, y) of the controller's world frame at start, m.
   Eigen::Vector2d start_position = Eigen::Vector2d::Zero();
   /// Empty when valid, else the field and value.
@@ -168,6 +173,7 @@ class WalkingController {
   void Initialise(const SensorInput& in, double t);
   ChangeResult AfterChange(const ChangeResult& r, double t);
   void RetargetSwingIfNeeded(double t);
+  void CompensateSwingZmp(double t, int n);
   JointTargets Hold(TickStatus status) const;
 
   WalkingControllerOptions options_;
