@@ -19,13 +19,13 @@ double EdgeAt(const terrain::TerrainGrid& grid, const GridLookup& lookup, double
 }  // namespace
 
 bool FootholdAdjustment::PullInside(Footstep* q, const terrain::SteppableGeometry& g,
-                                    double extra) const {
+                                    double extra, bool square) const {
   Heading h = Heading::Of(q->yaw);
-  return PullInside(q, &h, g, extra);
+  return PullInside(q, &h, g, extra, square);
 }
 
 bool FootholdAdjustment::PullInside(Footstep* q, Heading* hq, const terrain::SteppableGeometry& g,
-                                    double extra) const {
+                                    double extra, bool square) const {
   const terrain::TerrainGrid& grid = g.grid;
   const GridLookup lookup(grid);
   const int i0 = lookup.Index(q->x, q->y);
@@ -47,7 +47,7 @@ bool FootholdAdjustment::PullInside(Footstep* q, Heading* hq, const terrain::Ste
     const double n = std::sqrt(gx * gx + gy * gy);
     if (n < 1e-9) break;
     const double ux = gx / n, uy = gy / n;
-    if (it == 0 && options_.adjust_max_yaw > 0.0) {
+    if (it == 0 && square && options_.adjust_max_yaw > 0.0) {
       // Square the sole to the nearest edge (its normal is u): of the four headings
       // +-u, +-u_perp, the one nearest the sampled heading, if within adjust_max_yaw.
       const double cand[4][2] = {{ux, uy}, {-ux, -uy}, {-uy, ux}, {uy, -ux}};

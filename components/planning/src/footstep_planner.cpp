@@ -209,8 +209,9 @@ int FootstepPlanner::GrowAndSelect(const Footstep& root, int steps_wanted, const
     Footstep q_rand = region_.RandomFootstep(q_sup, h_sup, dir.fx, dir.fy, rng_, &h_rand);  // 4
     Validity v = validity_.Test(&q_rand, h_rand, q_sup, h_sup, map);            // line 5
     if (v != Validity::kValid && v != Validity::kSolesOverlap && options_.adjust_iterations > 0) {
-      // Footfall: pull the sample inside its stone, aiming a random depth in; if that
-      // overshoots (a narrow stone), once more aiming just inside.
+      // Footfall: pull the sample inside its stone, aiming a random depth in; if that fails
+      // (overshoot on a narrow stone, or a sole skewed to the stone), once more from the
+      // drawn sample, aiming just inside and squaring the sole to the nearest edge.
       const double depth = rng_.Uniform(0.0, options_.adjust_depth);
       const Footstep drawn = q_rand;
       const Heading drawn_h = h_rand;
@@ -218,10 +219,10 @@ int FootstepPlanner::GrowAndSelect(const Footstep& root, int steps_wanted, const
           region_.Contains(q_sup, h_sup, q_rand)) {
         v = validity_.Test(&q_rand, h_rand, q_sup, h_sup, map);
       }
-      if (v != Validity::kValid && depth > 0.0) {
+      if (v != Validity::kValid && (depth > 0.0 || options_.adjust_max_yaw > 0.0)) {
         q_rand = drawn;
         h_rand = drawn_h;
-        if (adjustment_.PullInside(&q_rand, &h_rand, map, 0.0) &&
+        if (adjustment_.PullInside(&q_rand, &h_rand, map, 0.0, true) &&
             region_.Contains(q_sup, h_sup, q_rand)) {
           v = validity_.Test(&q_rand, h_rand, q_sup, h_sup, map);
         }

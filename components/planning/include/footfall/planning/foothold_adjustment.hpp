@@ -31,10 +31,12 @@ class FootholdAdjustment {
   /// `extra`: clearance to aim for beyond min_edge_distance, m (the planner draws it in
   /// [0, adjust_depth] so pulled samples spread over the stone instead of all landing on
   /// the just-fits contour).
-  bool PullInside(Footstep* q, const terrain::SteppableGeometry& g, double extra = 0.0) const;
+  /// `square`: also turn the sole (up to adjust_max_yaw) to square it to the nearest edge.
+  bool PullInside(Footstep* q, const terrain::SteppableGeometry& g, double extra = 0.0,
+                  bool square = false) const;
   /// The same with q's heading given (updated when the sole turns).
   bool PullInside(Footstep* q, Heading* hq, const terrain::SteppableGeometry& g,
-                  double extra = 0.0) const;
+                  double extra = 0.0, bool square = false) const;
 
  private:
   const PlannerOptions& options_;

@@ -76,7 +76,7 @@ struct PlannerOptions {
   int max_steps = 4;   ///< default plan length (a request may ask 1..kMaxPlanSteps)
 
   // Termination of Algorithm 1 (line 2): whichever comes first; the answer is anytime.
-  int max_samples = 3000;        ///< RandomFootstep draws per plan, >= 1
+  int max_samples = 6000;        ///< RandomFootstep draws per plan, >= 1
   double time_budget_us = 1500;  ///< wall time per plan, us, > 0 (checked every 16 samples)
   /// Footfall: once a path of the full length exists, stop after this many samples without
   /// a better one (the objective rose by less than 1e-3); 0 = never (the paper's budget only).
