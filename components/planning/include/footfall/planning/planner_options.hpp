@@ -73,7 +73,7 @@ struct PlannerOptions {
   ObjectiveOptions objective;
 
   int min_steps = 2;   ///< shortest plan returned as OK (preview control needs 2), >= 1
-  int max_steps = 4;   ///< default plan length (a request may ask 1..kMaxPlanSteps)
+  int max_steps = 4;   ///< default plan length (a request may ask min_steps..kMaxPlanSteps)
 
   // Termination of Algorithm 1 (line 2): whichever comes first; the answer is anytime.
   int max_samples = 6000;        ///< RandomFootstep draws per plan, >= 1
