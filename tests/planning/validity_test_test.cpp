@@ -46,6 +46,20 @@ TEST_F(ValidityTestTest, ASoleWellInsideIsValidAndGetsTheSurface) {
   EXPECT_EQ(q.region, 0);
 }
 
+TEST_F(ValidityTestTest, WithoutPlanesTheRasterHeightsServe) {
+  // A mapper may send the grid without a PlanarRegion for every id: the raster decides.
+  terrain::SteppableGeometry bare = scene_.map;
+  bare.regions.clear();
+  Footstep q = Left(-0.05, 0.0);
+  ASSERT_EQ(test_.Test(&q, support_, bare), Validity::kValid);
+  EXPECT_NEAR(q.z, 0.10, 1e-6);
+  EXPECT_EQ(q.region, 0);
+  const int i = bare.grid.IndexOf(-0.05 + 0.11, 0.06);
+  bare.grid.surface_z[static_cast<std::size_t>(i)] += 0.06f;  // heights no longer one plane
+  q = Left(-0.05, 0.0);
+  EXPECT_EQ(test_.Test(&q, support_, bare), Validity::kNotPlanar);
+}
+
 TEST_F(ValidityTestTest, EachReason) {
   EXPECT_EQ(Test(Left(-0.05, 0.3)), Validity::kOffTerrain);       // half off stone a
   EXPECT_EQ(Test(Left(5.0, 5.0)), Validity::kOffTerrain);         // off the grid

@@ -32,7 +32,7 @@ struct PlanRequest {
   double command_vx = 0.3;       ///< commanded velocity in the map frame, m/s: its direction
   double command_vy = 0.0;       ///< is the forward bias (zero: no bias, safest steps)
   double time_s = 0.0;           ///< request time, same clock as SteppableGeometry::stamp_s
-  int max_steps = 0;             ///< 0 = options.max_steps; else 1..kMaxPlanSteps
+  int max_steps = 0;             ///< 0 = options.max_steps; else min_steps..kMaxPlanSteps
   double desired_step_advance = 0.0;  ///< m per step, 0 = options.objective's
   std::uint64_t seed = 0;        ///< 0 = options.seed
 };
