@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace footfall::planning {
 namespace {
 
@@ -79,6 +81,35 @@ TEST(ReachableRegion, ContainsRejectsEachLimitAndSameSide) {
   Footstep toe_out = q;
   toe_out.yaw = -(k.max_yaw_out - 0.01);
   EXPECT_TRUE(region.Contains(support, toe_out));
+}
+
+TEST(FootFrame, StanceRelativeRoundTrip) {
+  Footstep stance;
+  stance.side = Side::kRight;
+  stance.x = 0.3;
+  stance.y = -0.1;
+  stance.z = 0.12;
+  stance.yaw = 3.0;
+  Footstep step = stance;
+  step.side = Side::kLeft;
+  step.x = 0.1;
+  step.y = 0.05;
+  step.z = 0.2;
+  step.yaw = -3.0;
+  const Footstep rel = InFrameOf(stance, step);
+  EXPECT_NEAR(rel.z, 0.08, 1e-12);
+  EXPECT_NEAR(rel.yaw, WrapAngle(-6.0), 1e-12);
+  EXPECT_NEAR(std::hypot(rel.x, rel.y), std::hypot(0.2, 0.15), 1e-12);
+  const Footstep back = FromFrameOf(stance, rel);
+  EXPECT_NEAR(back.x, step.x, 1e-12);
+  EXPECT_NEAR(back.y, step.y, 1e-12);
+  EXPECT_NEAR(back.z, step.z, 1e-12);
+  EXPECT_NEAR(WrapAngle(back.yaw - step.yaw), 0.0, 1e-12);
+  EXPECT_EQ(back.side, Side::kLeft);
+  // A small turn via the series equals sin/cos.
+  const Heading h = Heading::Of(1.0).Turned(0.35);
+  EXPECT_NEAR(h.c, std::cos(1.35), 1e-9);
+  EXPECT_NEAR(h.s, std::sin(1.35), 1e-9);
 }
 
 }  // namespace

@@ -40,6 +40,29 @@ inline RelativePose Relative(const Footstep& support, const Footstep& step) {
   return {c * dx + s * dy, -s * dx + c * dy, WrapAngle(step.yaw - support.yaw)};
 }
 
+/// `step` expressed in the frame of `frame` (x, y, yaw in frame's sole frame, z relative to
+/// its sole): the stance-relative form FootstepPlan carries. Side, region, safety kept.
+inline Footstep InFrameOf(const Footstep& frame, const Footstep& step) {
+  const RelativePose r = Relative(frame, step);
+  Footstep out = step;
+  out.x = r.x;
+  out.y = r.y;
+  out.z = step.z - frame.z;
+  out.yaw = r.yaw;
+  return out;
+}
+
+/// The inverse of InFrameOf: a step given relative to `frame`, back in frame's frame.
+inline Footstep FromFrameOf(const Footstep& frame, const Footstep& relative) {
+  const double c = std::cos(frame.yaw), s = std::sin(frame.yaw);
+  Footstep out = relative;
+  out.x = frame.x + c * relative.x - s * relative.y;
+  out.y = frame.y + s * relative.x + c * relative.y;
+  out.z = frame.z + relative.z;
+  out.yaw = WrapAngle(frame.yaw + relative.yaw);
+  return out;
+}
+
 /// True when the two soles (rectangles length x width, at the poses' x, y, yaw) come
 /// closer than `clearance`: separating-axis test of the rectangles, one grown by clearance.
 bool SolesOverlap(const Footstep& a, const Footstep& b, double length, double width,
