@@ -153,6 +153,7 @@ int main(int argc, char** argv) {
   paper_opts.adjust_iterations = 0;
   paper_opts.depth_balanced_selection = false;
   paper_opts.stall_samples = 0;
+  paper_opts.refine_iterations = 0;
 
   { Outcome warm; std::vector<ft::TestScene> w(stones.begin(), stones.begin() + 5); Run(w, false, footfall_opts, &warm); }
 
@@ -232,6 +233,9 @@ int main(int argc, char** argv) {
     v = samples_only;
     v.adjust_max_yaw = 0.0;
     variants.push_back({"no_yaw_square", v});
+    v = samples_only;
+    v.refine_iterations = 0;
+    variants.push_back({"no_refine", v});
     v = samples_only;
     v.forward_sampling_bias = 0.0;
     variants.push_back({"no_forward_sampling", v});

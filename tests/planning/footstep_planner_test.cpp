@@ -177,8 +177,8 @@ TEST(FootstepPlanner, ChosenPathSitsNearerStoneCentresThanARandomValidPath) {
     const double cc = chosen_corner / maps, rc = random_corner / maps;
     std::printf("forward_weight %.1f: centre edge distance chosen %.4f random %.4f m; corner "
                 "clearance chosen %.4f random %.4f m\n", forward_weight, chosen, random, cc, rc);
-    EXPECT_GT(chosen, random + 0.003) << "forward_weight " << forward_weight;
-    EXPECT_GT(cc, rc + 0.002) << "forward_weight " << forward_weight;
+    EXPECT_GT(chosen, random + 0.008) << "forward_weight " << forward_weight;
+    EXPECT_GT(cc, rc + 0.006) << "forward_weight " << forward_weight;
   }
 }
 
@@ -206,6 +206,26 @@ TEST(FootstepPlanner, OnANarrowBeamPlacesOneFootAheadOfTheOtherInsideIt) {
       prev = q;
     }
   }
+}
+
+TEST(FootstepPlanner, RefinementOnlyRaisesTheObjectiveOfTheChosenPath) {
+  // Same seed, same tree, same p*: the local refinement can only improve J (and keeps
+  // every step valid, which CheckPlan confirms).
+  PlannerOptions off = TestOptions();
+  off.refine_iterations = 0;
+  FootstepPlanner with(TestOptions()), without(off);
+  int improved = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const TestScene s = MakeSteppingStones(seed);
+    PlanResult a, b;
+    if (without.Plan(RequestFor(s), s.map, &b) != PlanStatus::kOk) continue;
+    ASSERT_EQ(with.Plan(RequestFor(s), s.map, &a), PlanStatus::kOk);
+    ASSERT_EQ(a.num_steps, b.num_steps);
+    EXPECT_GE(a.objective, b.objective - 1e-12) << "seed " << seed;
+    EXPECT_TRUE(with.CheckPlan(s.stance, a.steps.data(), a.num_steps, s.map).valid);
+    improved += a.objective > b.objective + 1e-6;
+  }
+  EXPECT_GE(improved, 10);
 }
 
 TEST(FootstepPlanner, NoSolutionMapGivesAnExplicitFailure) {

@@ -182,6 +182,42 @@ double FootstepPlanner::ForwardTerm(const Footstep& support, const Footstep& ste
   return std::min(a / d.advance, 1.0);
 }
 
+double FootstepPlanner::StepTerm(const Footstep& support, const Footstep& step,
+                                  const Direction& d) const {
+  const ObjectiveOptions& o = options_.objective;
+  return step.safety + o.forward_weight * ForwardTerm(support, step, d) -
+         o.yaw_weight * std::abs(WrapAngle(step.yaw - d.heading));
+}
+
+void FootstepPlanner::RefinePath(const Footstep& root, Footstep* steps, int n, const Direction& d,
+                                 const terrain::SteppableGeometry& map) {
+  // Random local search on p*: move one step a little; keep the move when the step stays
+  // reachable and valid from its predecessor, its successor from it, and J rises. The tree's
+  // samples are coarse (one in a few hundred lands on a stone); this polishes the winner.
+  if (n <= 0) return;
+  for (int it = 0; it < options_.refine_iterations; ++it) {
+    const int m = rng_.Index(n);
+    const Footstep& prev = m == 0 ? root : steps[m - 1];
+    Footstep q = steps[m];
+    q.x += rng_.Uniform(-options_.refine_step, options_.refine_step);
+    q.y += rng_.Uniform(-options_.refine_step, options_.refine_step);
+    q.yaw = WrapAngle(q.yaw + rng_.Uniform(-options_.refine_yaw, options_.refine_yaw));
+    if (!region_.Contains(prev, q) || validity_.Test(&q, prev, map) != Validity::kValid) continue;
+    q.safety = safety_.Score(q, map);
+    double gain = StepTerm(prev, q, d) - StepTerm(prev, steps[m], d);
+    Footstep next;
+    if (m + 1 < n) {
+      next = steps[m + 1];
+      if (!region_.Contains(q, next) || validity_.Test(&next, q, map) != Validity::kValid) continue;
+      next.safety = steps[m + 1].safety;
+      gain += StepTerm(q, next, d) - StepTerm(steps[m], steps[m + 1], d);
+    }
+    if (gain <= 1e-9) continue;
+    steps[m] = q;
+    if (m + 1 < n) steps[m + 1] = next;  // same pose; its z is re-read against the new support
+  }
+}
+
 int FootstepPlanner::GrowAndSelect(const Footstep& root, int steps_wanted, const Direction& dir,
                                    std::uint64_t seed, const terrain::SteppableGeometry& map,
                                    PlanResult* out) {
@@ -253,8 +289,15 @@ int FootstepPlanner::GrowAndSelect(const Footstep& root, int steps_wanted, const
   const int best = tree_.BestFootstepPath(candidates_);                         // line 11
   const int added = tree_.ExtractPath(best, &out->steps[static_cast<std::size_t>(out->num_steps)],
                                       kMaxPlanSteps - out->num_steps);
+  Footstep* first = &out->steps[static_cast<std::size_t>(out->num_steps)];
+  if (options_.refine_iterations > 0 && added > 0) RefinePath(root, first, added, dir, map);
   out->num_steps += added;
-  out->objective = tree_.node(best).objective;
+  out->objective = 0.0;
+  const Footstep* prev = &root;
+  for (int i = 0; i < added; ++i) {
+    out->objective += StepTerm(*prev, first[i], dir);
+    prev = &first[i];
+  }
   return added;
 }
 

@@ -92,6 +92,10 @@ void ValidateOptions(const PlannerOptions& o) {
         "must be >= 0");
   Check(Finite(o.adjust_max_yaw) && o.adjust_max_yaw >= 0 && o.adjust_max_yaw <= M_PI / 4,
         "adjust_max_yaw", o.adjust_max_yaw, "must be in [0, pi/4]");
+  Check(o.refine_iterations >= 0, "refine_iterations", o.refine_iterations, "must be >= 0");
+  Check(Finite(o.refine_step) && o.refine_step >= 0, "refine_step", o.refine_step, "must be >= 0");
+  Check(Finite(o.refine_yaw) && o.refine_yaw >= 0 && o.refine_yaw < 0.5, "refine_yaw",
+        o.refine_yaw, "must be in [0, 0.5)");
   Check(Finite(o.min_edge_distance) && o.min_edge_distance >= 0, "min_edge_distance",
         o.min_edge_distance, "must be >= 0");
   Check(Finite(o.plane_tolerance) && o.plane_tolerance > 0, "plane_tolerance",

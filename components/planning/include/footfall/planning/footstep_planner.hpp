@@ -124,6 +124,11 @@ class FootstepPlanner {
   int GrowAndSelect(const Footstep& root, int steps_wanted, const Direction& dir,
                     std::uint64_t seed, const terrain::SteppableGeometry& map, PlanResult* out);
   double Objective(const FootstepTree::Node& n) const;
+  /// J's terms of one step landing from `support` (safety, forward, yaw), as in the tree.
+  double StepTerm(const Footstep& support, const Footstep& step, const Direction& d) const;
+  /// Footfall's local refinement of steps[first, first + n) (predecessor of the first: root).
+  void RefinePath(const Footstep& root, Footstep* steps, int n, const Direction& d,
+                  const terrain::SteppableGeometry& map);
   double ForwardTerm(const Footstep& support, const Footstep& step, const Direction& d) const;
 
   PlannerOptions options_;

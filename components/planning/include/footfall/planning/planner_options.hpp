@@ -101,6 +101,13 @@ struct PlannerOptions {
   double adjust_max_yaw = 0.15;  ///< rad, largest turn that squares the sole to the nearest
                                  ///< edge during the pull (0 = keep the sampled yaw), >= 0
 
+  /// Footfall: local refinement of the chosen path p* (after BestFootstepPath): this many
+  /// random perturbations of one step each (x, y within +-refine_step, yaw within
+  /// +-refine_yaw), kept when the path stays valid and J rises (0 = off, the paper).
+  int refine_iterations = 100;
+  double refine_step = 0.02;   ///< m, >= 0
+  double refine_yaw = 0.08;    ///< rad, >= 0
+
   double min_edge_distance = 0.01;  ///< m, each validity point this far inside its region
                                     ///< (absorbs the grid's cell size), >= 0
   double plane_tolerance = 0.02;    ///< m, surface_z of every validity point within this of
