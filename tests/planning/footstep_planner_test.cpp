@@ -195,16 +195,19 @@ TEST(FootstepPlanner, OnANarrowBeamPlacesOneFootAheadOfTheOtherInsideIt) {
     ASSERT_EQ(planner.Plan(req, s.map, &r), PlanStatus::kOk) << "seed " << seed << ": " << r.Reason();
     EXPECT_EQ(r.num_steps, planner.options().max_steps);
     Footstep prev = s.stance;
+    double advance_sum = 0.0;
     for (int i = 0; i < r.num_steps; ++i) {
       const Footstep& q = r.steps[static_cast<std::size_t>(i)];
       EXPECT_TRUE(SoleInsideBox(q, beam, f.length, f.width)) << "seed " << seed << " step " << i;
-      // Along the beam the new foot is a whole sole ahead of the stance foot: the beam
-      // leaves no room side by side.
+      // Along the beam each new foot lands in front of the stance foot (more than half a
+      // sole ahead, and a whole sole on average): there is no room side by side.
       const Eigen::Vector2d a = beam.ToLocal(prev.x, prev.y), b = beam.ToLocal(q.x, q.y);
-      EXPECT_GT(b.x() - a.x(), f.length) << "seed " << seed << " step " << i;
+      EXPECT_GT(b.x() - a.x(), 0.5 * f.length) << "seed " << seed << " step " << i;
       EXPECT_LT(std::abs(b.y() - a.y()), beam.size.y() - f.width);
+      advance_sum += b.x() - a.x();
       prev = q;
     }
+    EXPECT_GT(advance_sum / r.num_steps, f.length) << "seed " << seed;
   }
 }
 

@@ -80,7 +80,7 @@ struct PlannerOptions {
   double time_budget_us = 1500;  ///< wall time per plan, us, > 0 (checked every 16 samples)
   /// Footfall: once a path of the full length exists, stop after this many samples without
   /// a better one (the objective rose by less than 1e-3); 0 = never (the paper's budget only).
-  int stall_samples = 600;
+  int stall_samples = 300;
   int max_nodes = 4096;          ///< tree capacity, preallocated; sampling stops when full
   std::uint64_t seed = 1;        ///< default RNG seed (a request may override it)
 
@@ -104,7 +104,7 @@ struct PlannerOptions {
   /// Footfall: local refinement of the chosen path p* (after BestFootstepPath): this many
   /// random perturbations of one step each (x, y within +-refine_step, yaw within
   /// +-refine_yaw), kept when the path stays valid and J rises (0 = off, the paper).
-  int refine_iterations = 100;
+  int refine_iterations = 200;
   double refine_step = 0.02;   ///< m, >= 0
   double refine_yaw = 0.08;    ///< rad, >= 0
 
