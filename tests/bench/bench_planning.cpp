@@ -216,7 +216,7 @@ int main(int argc, char** argv) {
   // Ablation: each of Footfall's changes to the paper's Algorithm 1 switched off alone, on
   // the first maps, without the time budget (so machine load does not decide success).
   {
-    const int n_ablation = args.quick ? 50 : 300;
+    const int n_ablation = args.quick ? 50 : 1000;
     std::vector<ft::TestScene> sub(stones.begin(), stones.begin() + n_ablation);
     struct Variant {
       const char* name;
@@ -227,6 +227,9 @@ int main(int argc, char** argv) {
     fp::PlannerOptions v = samples_only;
     v.adjust_iterations = 0;
     variants.push_back({"no_pull_inside", v});
+    v.max_samples = 10000;
+    v.max_nodes = 8192;
+    variants.push_back({"no_pull_inside_10k_samples", v});
     v = samples_only;
     v.adjust_depth = 0.0;
     variants.push_back({"no_pull_spread", v});
