@@ -433,6 +433,13 @@ PlanStatus FootstepPlanner::Replan(const PlanRequest& request, const Footstep* p
   } else {
     out->status = PlanStatus::kOk;
     FinishSteps(out);
+    // J of the whole plan, kept steps included.
+    out->objective = 0.0;
+    const Footstep* p = &request.stance;
+    for (int i = 0; i < out->num_steps; ++i) {
+      out->objective += StepTerm(*p, out->steps[static_cast<std::size_t>(i)], dir);
+      p = &out->steps[static_cast<std::size_t>(i)];
+    }
   }
   out->planning_time_us = NowUs() - t0;
   return out->status;
