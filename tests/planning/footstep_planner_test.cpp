@@ -326,6 +326,27 @@ TEST(FootstepPlanner, SameSeedSamePlanAndOtherSeedsDiffer) {
   EXPECT_NE(rc.steps[0].x, ra.steps[0].x);
 }
 
+TEST(FootstepPlanner, TimeBudgetStopsSamplingWithAnAnytimeAnswer) {
+  // A budget far below what the sample budget would take (1e6 samples are tens of ms):
+  // sampling must stop on the clock, and whatever comes back is a valid answer.
+  PlannerOptions o;
+  o.time_budget_us = 200;
+  o.max_samples = 1000000;
+  o.max_nodes = 200000;
+  o.stall_samples = 0;
+  FootstepPlanner planner(o);
+  const TestScene s = MakeSteppingStones(8);
+  PlanResult r;
+  const PlanStatus st = planner.Plan(RequestFor(s), s.map, &r);
+  EXPECT_TRUE(r.time_budget_hit);
+  EXPECT_LT(r.samples, o.max_samples);
+  if (st == PlanStatus::kOk) {
+    EXPECT_TRUE(planner.CheckPlan(s.stance, r.steps.data(), r.num_steps, s.map).valid);
+  } else {
+    EXPECT_EQ(st, PlanStatus::kNoFeasiblePlan);
+  }
+}
+
 TEST(FootstepPlanner, ForwardBiasAdvancesAlongTheCommand) {
   // On an open floor the only reason to move is the command.
   FootstepPlanner planner(TestOptions());
