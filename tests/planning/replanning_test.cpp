@@ -147,6 +147,34 @@ TEST(Replanning, CheckPlanNamesWhatBroke) {
   EXPECT_EQ(c.why, Validity::kOutOfReach);
 }
 
+TEST(Replanning, HalfACellOfEdgeJitterDoesNotInvalidateAPlan) {
+  // A landing step 12 mm from its stone's edge (planning wants 10 mm); the next map has the
+  // edge 5 mm nearer (one half cell of mapper jitter): CheckPlan keeps the step (hysteresis
+  // of replan_edge_slack), a 10 mm move does not.
+  FootstepPlanner planner(TestOptions());
+  TestScene s;
+  s.boxes.push_back(testing::Box("stance", -0.1, -0.15, 0.1, 0.4, 0.3));
+  s.boxes.push_back(testing::Box("landing", 0.25, 0.15, 0.1, 0.4, 0.3));
+  testing::Rasterize(&s);
+  s.stance.side = Side::kRight;
+  s.stance.y = -0.1;
+  s.stance.z = 0.1;
+  Footstep step;
+  step.side = Side::kLeft;
+  step.x = 0.25;
+  step.y = 0.15 - 0.15 + 0.06 + 0.0125;  // right side of the sole 12.5 mm inside
+  step.z = 0.1;
+  ASSERT_TRUE(planner.CheckPlan(s.stance, &step, 1, s.map).valid);
+  TestScene jitter = Moved(s, 1, 0.0, 0.005);
+  Footstep copy = step;
+  EXPECT_NE(planner.validity_test().Test(&copy, s.stance, jitter.map), Validity::kValid);
+  EXPECT_TRUE(planner.CheckPlan(s.stance, &step, 1, jitter.map).valid);
+  const TestScene moved = Moved(s, 1, 0.0, 0.011);
+  const PlanCheck c = planner.CheckPlan(s.stance, &step, 1, moved.map);
+  EXPECT_FALSE(c.valid);
+  EXPECT_EQ(c.why, Validity::kNearEdge);
+}
+
 TEST(Replanning, NoWayOnIsAnExplicitFailure) {
   FootstepPlanner planner(TestOptions());
   const TestScene s = testing::MakeSteppingStones(2);

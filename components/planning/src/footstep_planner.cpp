@@ -360,7 +360,8 @@ PlanCheck FootstepPlanner::CheckPlan(const Footstep& stance, const Footstep* ste
     if (!region_.Contains(*prev, q)) {
       v = Validity::kOutOfReach;
     } else {
-      v = validity_.Test(&q, *prev, map);
+      v = validity_.Test(&q, Heading::Of(q.yaw), *prev, Heading::Of(prev->yaw), map,
+                         options_.min_edge_distance - options_.replan_edge_slack);
       if (v == Validity::kValid && std::abs(q.z - steps[i].z) > options_.replan_height_tolerance) {
         v = Validity::kSurfaceMoved;
       }
@@ -394,7 +395,8 @@ PlanStatus FootstepPlanner::Replan(const PlanRequest& request, const Footstep* p
   const Footstep* prev = &request.stance;
   for (int i = 0; i < kept; ++i) {
     Footstep q = previous[i];
-    validity_.Test(&q, *prev, map);
+    validity_.Test(&q, Heading::Of(q.yaw), *prev, Heading::Of(prev->yaw), map,
+                   options_.min_edge_distance - options_.replan_edge_slack);  // as CheckPlan
     q.z = previous[i].z;
     q.safety = safety_.Score(q, map);
     out->steps[static_cast<std::size_t>(i)] = q;

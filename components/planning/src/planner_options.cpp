@@ -106,6 +106,9 @@ void ValidateOptions(const PlannerOptions& o) {
         o.max_map_future_s, "must be >= 0");
   Check(Finite(o.max_stance_distance_from_grid) && o.max_stance_distance_from_grid >= 0,
         "max_stance_distance_from_grid", o.max_stance_distance_from_grid, "must be >= 0");
+  Check(Finite(o.replan_edge_slack) && o.replan_edge_slack >= 0 &&
+            o.replan_edge_slack <= o.min_edge_distance,
+        "replan_edge_slack", o.replan_edge_slack, "must be in [0, min_edge_distance]");
   Check(Finite(o.replan_height_tolerance) && o.replan_height_tolerance > 0,
         "replan_height_tolerance", o.replan_height_tolerance, "must be > 0");
 }

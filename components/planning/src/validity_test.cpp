@@ -35,7 +35,9 @@ Validity ValidityTest::Test(Footstep* q, const Footstep& support,
 }
 
 Validity ValidityTest::Test(Footstep* q, const Heading& hq, const Footstep& support,
-                            const Heading& hs, const terrain::SteppableGeometry& g) const {
+                            const Heading& hs, const terrain::SteppableGeometry& g,
+                            double min_edge) const {
+  const double edge_margin = min_edge >= 0.0 ? min_edge : options_.min_edge_distance;
   const KinematicLimits& k = options_.limits;
   // Cheapest first: the sole gap needs no map lookup ("no crossing of the legs").
   if (SolesOverlap(support, hs, *q, hq, options_.foot.length, options_.foot.width,
@@ -64,7 +66,7 @@ Validity ValidityTest::Test(Footstep* q, const Heading& hq, const Footstep& supp
     } else if (r != region) {
       return Validity::kMixedRegions;
     }
-    if (grid.edge_distance[idx] < options_.min_edge_distance) return Validity::kNearEdge;
+    if (grid.edge_distance[idx] < edge_margin) return Validity::kNearEdge;
     const float zs = grid.surface_z[idx];
     if (!std::isfinite(zs)) return Validity::kNotPlanar;
     if (plane != nullptr && std::abs(zs - plane->HeightAt(wx, wy)) > options_.plane_tolerance) {

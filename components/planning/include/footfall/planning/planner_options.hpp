@@ -119,6 +119,10 @@ struct PlannerOptions {
   double max_stance_distance_from_grid = 0.3; ///< m, stance foot this far outside the grid
   double replan_height_tolerance = 0.02;      ///< m, a planned step whose surface moved more
                                               ///< than this vertically is invalid (CheckPlan)
+  double replan_edge_slack = 0.005;           ///< m, CheckPlan accepts validity points this much
+                                              ///< nearer the edge than planning does, so a new
+                                              ///< map's one-cell edge jitter does not revise a
+                                              ///< plan (hysteresis), in [0, min_edge_distance]
 };
 
 /// @throws std::invalid_argument naming the first field out of range and its value.

@@ -41,9 +41,11 @@ class ValidityTest {
   /// the region's slope; the step height against the support sole; the sole gap.
   Validity Test(Footstep* candidate, const Footstep& support,
                 const terrain::SteppableGeometry& g) const;
-  /// The same with both headings given (the sampling loop's form).
+  /// The same with both headings given (the sampling loop's form). `min_edge` < 0 means
+  /// options.min_edge_distance; CheckPlan passes a slightly smaller one (hysteresis).
   Validity Test(Footstep* candidate, const Heading& hq, const Footstep& support,
-                const Heading& hs, const terrain::SteppableGeometry& g) const;
+                const Heading& hs, const terrain::SteppableGeometry& g,
+                double min_edge = -1.0) const;
 
  private:
   const PlannerOptions& options_;
