@@ -1,6 +1,9 @@
 # Each family: include/ and src/ hold the algorithm core (no middleware); component/ holds
 # the adapters to topics, built as a shared library the container loads at run time.
 add_subdirectory(terrain)
+if(FOOTFALL_WITH_RUNTIME)
+  add_subdirectory(msg_conversion)
+endif()
 if(FOOTFALL_WITH_SIM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sim/CMakeLists.txt)
   add_subdirectory(sim)
 endif()
@@ -12,4 +15,18 @@ if(FOOTFALL_WITH_PLANNING AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/planning/CMakeL
 endif()
 if(FOOTFALL_WITH_CONTROL AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/control/CMakeLists.txt)
   add_subdirectory(control)
+endif()
+
+# The component adapters (layer 4) need the runtime; each family's component/ folder
+# builds one shared library the container loads (footfall_<family>_components).
+if(FOOTFALL_WITH_RUNTIME)
+  foreach(family sim mapping planning control)
+    string(TOUPPER ${family} FAMILY)
+    if(FOOTFALL_WITH_${FAMILY} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${family}/component/CMakeLists.txt)
+      add_subdirectory(${family}/component)
+    endif()
+  endforeach()
+endif()
+if(FOOTFALL_WITH_RUNTIME AND FOOTFALL_WITH_SIM)
+  add_subdirectory(sim/tools)
 endif()

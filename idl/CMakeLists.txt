@@ -15,7 +15,7 @@ set(FOOTFALL_IDL_TYPES
   octomap_msgs/Octomap
   footfall/Footstep footfall/FootstepRequest footfall/FootstepPlan footfall/PlanarRegion
   footfall/TerrainGrid footfall/TerrainMap footfall/RobotState footfall/JointCommand
-  footfall/ControllerStatus footfall/WorldState)
+  footfall/ControllerStatus footfall/WorldState footfall/WalkCommand)
 set(FOOTFALL_IDL_TYPES ${FOOTFALL_IDL_TYPES} PARENT_SCOPE)
 
 set(GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/gen)

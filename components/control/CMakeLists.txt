@@ -14,6 +14,4 @@ add_library(footfall_control STATIC
   src/walking_controller.cpp)
 target_include_directories(footfall_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(footfall_control PUBLIC Eigen3::Eigen)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/component/CMakeLists.txt AND FOOTFALL_WITH_RUNTIME)
-  add_subdirectory(component)
-endif()
+# component/ (the adapter) is added by components/CMakeLists.txt when the runtime is built.

@@ -327,6 +327,18 @@ LaunchConfig ParseLaunchConfig(const std::string& yaml_text, const std::string& 
   return cfg;
 }
 
+ParameterValue ParseParameterText(const std::string& yaml_text) {
+  Reader r("parameter");
+  YAML::Node n;
+  try {
+    n = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw LaunchConfigError("parameter value '" + yaml_text + "': YAML syntax error: " + e.msg);
+  }
+  if (!n) return yaml_text;
+  return ToParameter(r, n, "value");
+}
+
 LaunchConfig LoadLaunchConfig(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw LaunchConfigError(path + ": cannot open the launch config");

@@ -11,6 +11,10 @@
 #include <deque>
 #include <mutex>
 #include <thread>
+#include <unistd.h>
+
+#include <climits>
+#include <filesystem>
 
 #include "footfall/runtime/container.hpp"
 #include "footfall/runtime/dds_inspector.hpp"
@@ -232,11 +236,34 @@ int TopicHz(const DomainFlags& f, const std::string& topic, double window_s, dou
 
 }  // namespace
 
+// `footfall X ARGS` for a subcommand this file does not know runs `footfall-X ARGS` from
+// the same folder (git's way), so `footfall scenario` lives with the simulator it drives.
+void DispatchExternal(int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return;
+  const std::string sub = argv[1];
+  if (sub == "run" || sub == "topic") return;
+  char exe[PATH_MAX] = {0};
+  const ssize_t n = readlink("/proc/self/exe", exe, sizeof(exe) - 1);
+  if (n <= 0) return;
+  const auto path = std::filesystem::path(std::string(exe, static_cast<std::size_t>(n))).parent_path() / ("footfall-" + sub);
+  if (!std::filesystem::exists(path)) return;  // CLI11 reports the unknown subcommand
+  std::vector<char*> args;
+  const std::string p = path.string();
+  args.push_back(const_cast<char*>(p.c_str()));
+  for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
+  args.push_back(nullptr);
+  execv(p.c_str(), args.data());
+  std::perror(p.c_str());
+  std::exit(127);
+}
+
 int main(int argc, char** argv) {
+  DispatchExternal(argc, argv);
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   CLI::App app{"footfall: perceptive humanoid locomotion over uneven terrain, as a component graph over DDS"};
   app.require_subcommand(1);
+  app.footer("More: footfall scenario FILE [--trials N] [--report DIR] ... (see footfall scenario --help)");
 
   std::string config, container;
   double duration = 0;

@@ -62,6 +62,10 @@ struct LaunchConfig {
   const ContainerConfig& Container(const std::string& name) const;
 };
 
+/// A parameter value from YAML text, typed as the launch config would type it ("3" is an
+/// int, "0.5" a double, "true" a bool, "[1, 2]" a list, anything else a string).
+ParameterValue ParseParameterText(const std::string& yaml_text);
+
 /// Parses and validates `path`. Throws LaunchConfigError("file:line:col: key: what").
 LaunchConfig LoadLaunchConfig(const std::string& path);
 /// Same, from text; `file` names it in errors.

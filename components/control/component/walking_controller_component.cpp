@@ -1,0 +1,280 @@
+// The `walking_controller` component (motion host, paper Sec. VI): each RobotState, on the
+// zero-copy inline path, runs one control tick and answers with a JointCommand in the same
+// call; plans from the planner are queued to the tick through a mailbox (the controller
+// is single-threaded); footstep requests go out during single support; ControllerStatus
+// reports state, CoM and ZMP against their references, plan counts and loop health.
+#include <fmt/format.h>
+
+#include <array>
+#include <cmath>
+#include <mutex>
+
+#include "footfall/control/walking_controller.hpp"
+#include "footfall/msg_conversion/geometry.hpp"
+#include "footfall/runtime/component_registry.hpp"
+
+namespace footfall::control {
+
+namespace mc = footfall::msg_conversion;
+using runtime::QosProfile;
+
+namespace {
+
+Wrench ToWrench(const geometry_msgs::msg::Wrench& w) {
+  Wrench out;
+  out.force = mc::FromMsg(w.force());
+  out.torque = mc::FromMsg(w.torque());
+  return out;
+}
+
+footfall::msg::Footstep ToStepMsg(const Footstep& s, const Eigen::Isometry3d& frame_inv) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = YawRotation(s.pose.yaw);
+  T.translation() = s.pose.position;
+  footfall::msg::Footstep m;
+  m.side(static_cast<std::uint8_t>(s.side));
+  m.pose(mc::ToPoseMsg(frame_inv * T));
+  m.single_support_s(s.single_support_s);
+  m.double_support_s(s.double_support_s);
+  m.swing_height(s.swing_height);
+  m.region_id(-1);
+  return m;
+}
+
+}  // namespace
+
+class WalkingControllerComponent : public runtime::Component {
+ public:
+  explicit WalkingControllerComponent(const runtime::ComponentOptions& options) : Component(options) {
+    WalkingControllerOptions o;
+    o.preview.com_height = declare_parameter<double>("com_height", o.preview.com_height, {"LIPM CoM height, m", 0.3, 1.5});
+    o.preview.horizon_s = declare_parameter<double>("preview_horizon_s", o.preview.horizon_s, {"preview horizon, s", 0.2, 5.0});
+    o.stabiliser.dcm_com_gain = declare_parameter<double>("dcm_com_gain", o.stabiliser.dcm_com_gain, {"DCM feedback into the CoM", 0.0, 2.0});
+    o.stabiliser.dcm_zmp_gain = declare_parameter<double>("dcm_zmp_gain", o.stabiliser.dcm_zmp_gain, {"capture-point feedback gain", 0.0, 10.0});
+    o.buffer.max_landing_change_m =
+        declare_parameter<double>("max_landing_change_m", o.buffer.max_landing_change_m, {"mid-swing landing change bound, m", 0.0, 2.0});
+    o.buffer.min_swing_time_left_s =
+        declare_parameter<double>("min_swing_time_left_s", o.buffer.min_swing_time_left_s, {"least swing time left for a change, s", 0.0, 1.0});
+    o.planner_timeout_s = declare_parameter<double>("planner_timeout_s", o.planner_timeout_s, {"stop after a request unanswered this long, s", 0.0, 60.0});
+    walk_speed_ = declare_parameter<double>("walk_speed", 0.3, {"commanded forward speed, m/s", -0.5, 1.0});
+    start_after_s_ = declare_parameter<double>("start_after_s", 1.5, {"stand this long before walking, s", 0.0, 60.0});
+    stop_at_x_ = declare_parameter<double>("stop_after_distance_m", 0.0, {"stop walking after this distance, m (0 = never)", 0.0, 1000.0});
+    const double status_rate = declare_parameter<double>("status_rate_hz", 50.0, {"ControllerStatus rate", 1.0, 500.0});
+    max_state_gap_s_ = declare_parameter<double>("max_state_gap_s", 0.02, {"RobotState gap that counts as a dropout, s", 0.001, 1.0});
+    controller_ = std::make_unique<WalkingController>(o);  // throws naming a bad option
+    status_every_ = std::max(1, static_cast<int>(std::lround(1.0 / (status_rate * o.preview.dt))));
+
+    command_pub_ = create_publisher<footfall::msg::JointCommand>("/robot/command", QosProfile::BestEffort(1), 8);
+    request_pub_ = create_publisher<footfall::msg::FootstepRequest>("/planning/request", QosProfile::Reliable(4), 8);
+    status_pub_ = create_publisher<footfall::msg::ControllerStatus>("/controller/status", QosProfile::Reliable(1), 8);
+    state_sub_ = create_subscription<footfall::msg::RobotState>(
+        "/robot/state", QosProfile::BestEffort(1),
+        [this](const std::shared_ptr<const footfall::msg::RobotState>& s) { OnState(*s); }, {runtime::Delivery::kInline});
+    plan_sub_ = create_subscription<footfall::msg::FootstepPlan>(
+        "/planning/footsteps", QosProfile::Reliable(4),
+        [this](const std::shared_ptr<const footfall::msg::FootstepPlan>& p) { OnPlan(*p); });
+    walk_sub_ = create_subscription<footfall::msg::WalkCommand>(
+        "/controller/walk", QosProfile::Reliable(1),
+        [this](const std::shared_ptr<const footfall::msg::WalkCommand>& w) { OnWalk(*w); });
+  }
+
+  const WalkingController& controller() const { return *controller_; }
+
+ private:
+  // A plan converted off the control thread, handed over through the mailbox.
+  struct PendingPlan {
+    bool full = false;
+    std::uint32_t seq = 0, revision = 0;
+    int n = 0;
+    std::array<Footstep, 8> steps{};
+  };
+
+  void OnPlan(const footfall::msg::FootstepPlan& p) {
+    if (p.status() != 0) {
+      ++plans_failed_;
+      logger()->warn("plan for request {} not usable: {} ({})", p.request_seq(),
+                     p.status() == 1 ? "no feasible plan" : "rejected", p.reason());
+      return;
+    }
+    if (p.header().frame_id() != "stance_foot" || p.steps().empty() || p.steps().size() > 8) {
+      ++plans_failed_;
+      logger()->warn("plan for request {} refused: frame '{}', {} steps", p.request_seq(), p.header().frame_id(), p.steps().size());
+      return;
+    }
+    PendingPlan pending;
+    pending.full = true;
+    pending.seq = p.request_seq();
+    pending.revision = p.revision();
+    pending.n = static_cast<int>(p.steps().size());
+    for (int i = 0; i < pending.n; ++i) {
+      const auto& s = p.steps()[static_cast<std::size_t>(i)];
+      if (!mc::IsValid(s.pose()) || s.side() > 1 || !std::isfinite(s.single_support_s()) || !std::isfinite(s.swing_height())) {
+        ++plans_failed_;
+        logger()->warn("plan for request {} refused: step {} has NaN or a bad side", p.request_seq(), i);
+        return;
+      }
+      const Eigen::Isometry3d T = mc::FromMsg(s.pose());
+      Footstep& f = pending.steps[static_cast<std::size_t>(i)];
+      f.side = s.side() == 0 ? Side::kLeft : Side::kRight;
+      f.pose.position = T.translation();
+      f.pose.yaw = std::atan2(T.linear()(1, 0), T.linear()(0, 0));
+      f.single_support_s = s.single_support_s();
+      f.double_support_s = s.double_support_s();
+      f.swing_height = s.swing_height();
+    }
+    std::lock_guard<std::mutex> lock(mailbox_mutex_);
+    mailbox_ = pending;  // the newest plan wins
+  }
+
+  void OnWalk(const footfall::msg::WalkCommand& w) {
+    std::lock_guard<std::mutex> lock(mailbox_mutex_);
+    if (w.stop()) {
+      stop_requested_ = true;
+    } else if (std::isfinite(w.velocity().x()) && std::isfinite(w.velocity().y()) && std::isfinite(w.velocity().z())) {
+      walk_command_ = mc::FromMsg(w.velocity());
+      walk_command_set_ = true;
+    } else {
+      logger()->warn("WalkCommand with NaN refused");
+    }
+  }
+
+  void OnState(const footfall::msg::RobotState& s) {
+    const double t = mc::FromTimeMsg(s.header().stamp());
+    if (has_last_t_ && t - last_t_ > max_state_gap_s_) ++state_gaps_;
+    has_last_t_ = true;
+    last_t_ = t;
+    SensorInput in;
+    for (int i = 0; i < kNumJoints; ++i) {
+      in.q[i] = s.joint_position()[static_cast<std::size_t>(i)];
+      in.dq[i] = s.joint_velocity()[static_cast<std::size_t>(i)];
+    }
+    in.imu_orientation = mc::FromMsg(s.imu_orientation());
+    in.imu_angular_velocity = mc::FromMsg(s.imu_angular_velocity());
+    in.imu_linear_acceleration = mc::FromMsg(s.imu_linear_acceleration());
+    in.wrench[0] = ToWrench(s.left_ankle_wrench());
+    in.wrench[1] = ToWrench(s.right_ankle_wrench());
+
+    ApplyMailbox(t);
+    if (!walking_started_ && t >= start_after_s_ && walk_speed_ != 0.0) {
+      controller_->SetWalkCommand(Eigen::Vector3d(walk_speed_, 0, 0));
+      walking_started_ = true;
+    }
+    if (stop_at_x_ > 0 && !stopped_for_distance_ && controller_->signals().com.x() - start_x_ > stop_at_x_) {
+      controller_->SetWalkCommand(Eigen::Vector3d::Zero());
+      controller_->RequestStop(t);
+      stopped_for_distance_ = true;
+    }
+    const JointTargets out = controller_->Tick(in, t);  // validates the input itself (kBadInput)
+    if (ticks_ == 0) start_x_ = controller_->signals().com.x();
+    ++ticks_;
+
+    auto cmd = command_pub_->Borrow();
+    cmd->header().stamp(s.header().stamp());
+    cmd->tick(s.tick());
+    // The robot never acts on garbage: bad input or a fault holds, a fall goes limp.
+    cmd->mode(out.status == TickStatus::kBadInput || out.status == TickStatus::kFault ? 0
+              : out.status == TickStatus::kFallen                                    ? 2
+                                                                                     : 1);
+    for (int i = 0; i < kNumJoints; ++i) {
+      cmd->position()[static_cast<std::size_t>(i)] = out.position[static_cast<std::size_t>(i)];
+      cmd->velocity()[static_cast<std::size_t>(i)] = out.velocity[static_cast<std::size_t>(i)];
+      cmd->torque()[static_cast<std::size_t>(i)] = 0.0;
+    }
+    command_pub_->Publish(std::move(cmd));
+
+    if (controller_->FootstepRequestNeeded(t)) PublishRequest(controller_->MakeFootstepRequest(t), s);
+    if (ticks_ % static_cast<std::uint64_t>(status_every_) == 0) PublishStatus(t, s);
+  }
+
+  void ApplyMailbox(double t) {
+    PendingPlan plan;
+    bool stop = false, walk = false;
+    Eigen::Vector3d walk_cmd;
+    {
+      std::unique_lock<std::mutex> lock(mailbox_mutex_, std::try_to_lock);
+      if (!lock.owns_lock()) return;  // a plan is being written: take it next tick
+      plan = mailbox_;
+      mailbox_.full = false;
+      stop = stop_requested_;
+      stop_requested_ = false;
+      walk = walk_command_set_;
+      walk_command_set_ = false;
+      walk_cmd = walk_command_;
+    }
+    if (walk) {
+      controller_->SetWalkCommand(walk_cmd);
+      walking_started_ = true;
+    }
+    if (stop) {
+      controller_->SetWalkCommand(Eigen::Vector3d::Zero());
+      controller_->RequestStop(t);
+      walking_started_ = true;  // do not restart on the timer
+    }
+    if (!plan.full) return;
+    const ChangeResult r = controller_->SetPlanFromRequest(plan.seq, plan.steps.data(), plan.n, t);
+    if (!r.accepted) logger()->warn("plan {} rev {} refused: {}", plan.seq, plan.revision, r.reason);
+  }
+
+  void PublishRequest(const FootstepRequestInfo& info, const footfall::msg::RobotState& s) {
+    auto r = request_pub_->Borrow();
+    r->header().stamp(s.header().stamp());
+    r->header().frame_id("base_level");
+    r->seq(info.seq);
+    // FootstepRequestInfo poses are already in the levelled base frame.
+    const Eigen::Isometry3d id = Eigen::Isometry3d::Identity();
+    r->stance(ToStepMsg(info.stance, id));
+    r->swing_target(ToStepMsg(info.swing_target, id));
+    r->buffered().clear();
+    for (int i = 0; i < info.buffered_count && i < 8; ++i) r->buffered().push_back(ToStepMsg(info.buffered[static_cast<std::size_t>(i)], id));
+    r->command(mc::ToVector3Msg(info.command));
+    r->time_to_touchdown_s(info.time_to_touchdown_s);
+    r->max_steps(0);
+    request_pub_->Publish(std::move(r));
+  }
+
+  void PublishStatus(double t, const footfall::msg::RobotState& s) {
+    const ControllerSignals& sig = controller_->signals();
+    auto st = status_pub_->Borrow();
+    st->header().stamp(s.header().stamp());
+    st->header().frame_id("controller_world");
+    st->state(static_cast<std::uint8_t>(controller_->state()));
+    st->state_name(Name(controller_->state()));
+    st->step_index(static_cast<std::uint32_t>(sig.completed_steps));
+    const bool swinging = controller_->buffer().swinging(t);
+    st->phase(swinging ? 1 : 0);
+    st->swing_side(swinging ? static_cast<std::int8_t>(sig.swing_side) : -1);
+    st->phase_elapsed_s(swinging ? t - controller_->buffer().step_start_time(0) : 0.0);
+    st->phase_duration_s(swinging ? controller_->buffer().step(0).single_support_s : 0.0);
+    st->com(mc::ToPointMsg(sig.com));
+    st->com_ref(mc::ToPointMsg(sig.com_ref));
+    st->zmp(mc::ToPointMsg({sig.zmp.x(), sig.zmp.y(), 0.0}));
+    st->zmp_ref(mc::ToPointMsg({sig.zmp_ref.x(), sig.zmp_ref.y(), 0.0}));
+    st->plans_accepted(controller_->plans_accepted());
+    st->plans_rejected(controller_->plans_rejected());
+    st->last_rejection(controller_->last_rejection());
+    st->ticks(ticks_);
+    st->deadline_misses(state_gaps_);  // on the inline path a late tick is a RobotState gap
+    status_pub_->Publish(std::move(st));
+  }
+
+  std::unique_ptr<WalkingController> controller_;
+  double walk_speed_ = 0.3, start_after_s_ = 1.5, stop_at_x_ = 0.0, start_x_ = 0.0;
+  double max_state_gap_s_ = 0.02, last_t_ = 0.0;
+  bool has_last_t_ = false, walking_started_ = false, stopped_for_distance_ = false;
+  int status_every_ = 10;
+  std::uint64_t ticks_ = 0, state_gaps_ = 0, plans_failed_ = 0;
+  std::mutex mailbox_mutex_;
+  PendingPlan mailbox_;
+  bool stop_requested_ = false, walk_command_set_ = false;
+  Eigen::Vector3d walk_command_ = Eigen::Vector3d::Zero();
+  std::shared_ptr<runtime::Publisher<footfall::msg::JointCommand>> command_pub_;
+  std::shared_ptr<runtime::Publisher<footfall::msg::FootstepRequest>> request_pub_;
+  std::shared_ptr<runtime::Publisher<footfall::msg::ControllerStatus>> status_pub_;
+  std::shared_ptr<runtime::Subscription<footfall::msg::RobotState>> state_sub_;
+  std::shared_ptr<runtime::Subscription<footfall::msg::FootstepPlan>> plan_sub_;
+  std::shared_ptr<runtime::Subscription<footfall::msg::WalkCommand>> walk_sub_;
+};
+
+}  // namespace footfall::control
+
+FOOTFALL_REGISTER_COMPONENT(footfall::control::WalkingControllerComponent)

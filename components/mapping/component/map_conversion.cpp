@@ -1,0 +1,111 @@
+#include "map_conversion.hpp"
+
+#include <cmath>
+#include <cstring>
+
+#include "footfall/msg_conversion/geometry.hpp"
+
+namespace footfall::mapping {
+
+namespace mc = footfall::msg_conversion;
+
+void MapToMsg(const TerrainMap& map, const Eigen::Isometry3d& base_pose, footfall::msg::TerrainMap* msg) {
+  const auto& g = map.geometry;
+  msg->header().stamp(mc::ToTimeMsg(g.stamp_s));
+  msg->header().frame_id("base_level");
+  msg->frame_seq(map.frame_seq);
+  msg->empty(map.status != MapStatus::kOk);
+  msg->empty_reason(map.empty_reason);
+  msg->base_pose(mc::ToPoseMsg(base_pose));
+  auto& o = msg->octomap();
+  o.header(msg->header());
+  o.binary(true);
+  o.id(map.octomap_id);
+  o.resolution(map.octomap_resolution);
+  o.data(map.octomap_data);
+  msg->regions().clear();
+  for (const auto& r : g.regions) {
+    footfall::msg::PlanarRegion pr;
+    pr.id(r.id);
+    pr.plane({r.plane[0], r.plane[1], r.plane[2], r.plane[3]});
+    for (const auto& b : r.boundary) pr.boundary().push_back(mc::ToPointMsg({b.x(), b.y(), r.HeightAt(b.x(), b.y())}));
+    pr.area(r.area);
+    pr.centroid(mc::ToPointMsg(r.centroid));
+    msg->regions().push_back(std::move(pr));
+  }
+  auto& grid = msg->grid();
+  grid.origin_x(g.grid.origin_x);
+  grid.origin_y(g.grid.origin_y);
+  grid.resolution(g.grid.resolution);
+  grid.width(static_cast<std::uint32_t>(std::max(0, g.grid.width)));
+  grid.height(static_cast<std::uint32_t>(std::max(0, g.grid.height)));
+  grid.region(g.grid.region);
+  grid.surface_z(g.grid.surface_z);
+  grid.edge_distance(g.grid.edge_distance);
+  msg->processing_time_us(map.times.total_us);
+}
+
+void PointsToMsg(const TerrainMap& map, sensor_msgs::msg::PointCloud2* msg) {
+  const auto& p = map.traversable_points;
+  msg->header().stamp(mc::ToTimeMsg(map.geometry.stamp_s));
+  msg->header().frame_id("base_level");
+  msg->height(1);
+  msg->width(static_cast<std::uint32_t>(p.size));
+  if (msg->fields().size() != 3) {
+    msg->fields().clear();
+    const char* names[3] = {"x", "y", "z"};
+    for (std::uint32_t k = 0; k < 3; ++k) {
+      sensor_msgs::msg::PointField f;
+      f.name(names[k]);
+      f.offset(4 * k);
+      f.datatype(7);  // FLOAT32
+      f.count(1);
+      msg->fields().push_back(f);
+    }
+  }
+  msg->is_bigendian(false);
+  msg->point_step(12);
+  msg->row_step(static_cast<std::uint32_t>(12 * p.size));
+  msg->is_dense(true);
+  msg->data().resize(12 * p.size);
+  auto* out = reinterpret_cast<float*>(msg->data().data());
+  for (std::size_t i = 0; i < p.size; ++i) {
+    out[3 * i] = p.x[i];
+    out[3 * i + 1] = p.y[i];
+    out[3 * i + 2] = p.z[i];
+  }
+}
+
+std::string GeometryFromMsg(const footfall::msg::TerrainMap& msg, terrain::SteppableGeometry* out) {
+  const auto& grid = msg.grid();
+  const std::size_t n = static_cast<std::size_t>(grid.width()) * grid.height();
+  if (!(grid.resolution() > 0.0) || !std::isfinite(grid.origin_x()) || !std::isfinite(grid.origin_y()))
+    return "grid has a non-positive resolution or a non-finite origin";
+  if (grid.region().size() != n || grid.surface_z().size() != n || grid.edge_distance().size() != n)
+    return "grid layers do not match width x height";
+  out->grid.origin_x = grid.origin_x();
+  out->grid.origin_y = grid.origin_y();
+  out->grid.resolution = grid.resolution();
+  out->grid.width = static_cast<int>(grid.width());
+  out->grid.height = static_cast<int>(grid.height());
+  out->grid.region = grid.region();
+  out->grid.surface_z = grid.surface_z();
+  out->grid.edge_distance = grid.edge_distance();
+  out->regions.resize(msg.regions().size());
+  for (std::size_t i = 0; i < msg.regions().size(); ++i) {
+    const auto& r = msg.regions()[i];
+    auto& dst = out->regions[i];
+    dst.id = r.id();
+    dst.plane = Eigen::Vector4d(r.plane()[0], r.plane()[1], r.plane()[2], r.plane()[3]);
+    if (!dst.plane.allFinite() || !(dst.plane[2] > 0.0)) return "region " + std::to_string(r.id()) + " has a bad plane";
+    dst.boundary.clear();
+    for (const auto& b : r.boundary()) dst.boundary.emplace_back(b.x(), b.y());
+    dst.area = r.area();
+    dst.centroid = mc::FromMsg(r.centroid());
+  }
+  out->stamp_s = mc::FromTimeMsg(msg.header().stamp());
+  out->empty = msg.empty();
+  return "";
+}
+
+}  // namespace footfall::mapping

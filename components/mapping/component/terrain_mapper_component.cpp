@@ -1,0 +1,190 @@
+// The `terrain_mapper` component (vision host, paper Sec. IV): every depth frame, with
+// the VIO poses at its stamp, becomes a fresh TerrainMap in the levelled base frame (no
+// global map, so a moved stone moves in the next map). Frames without a pose within the
+// tolerance are dropped and counted; bad frames give an empty map flagged as such.
+#include <fmt/format.h>
+
+#include <type_traits>
+
+#include "footfall/mapping/pose_interpolation.hpp"
+#include "footfall/mapping/pose_jump_check.hpp"
+#include "footfall/msg_conversion/geometry.hpp"
+#include "footfall/runtime/component_registry.hpp"
+#include "map_conversion.hpp"
+
+namespace footfall::mapping {
+
+namespace mc = footfall::msg_conversion;
+using runtime::QosProfile;
+
+class TerrainMapperComponent : public runtime::Component {
+ public:
+  explicit TerrainMapperComponent(const runtime::ComponentOptions& options) : Component(options) {
+    const std::string preset = declare_parameter<std::string>(
+        "preset", "default", {"starting values: 1 cm map, or the narrow path's 0.5 cm on a reduced region", {}, {},
+                              {"default", "narrow_path"}});
+    MapperOptions o = preset == "narrow_path" ? MapperOptions::NarrowPath() : MapperOptions{};
+    // Every mapper option is a parameter of the same name (mapper_options.hpp documents them).
+    VisitOptions(&o, [this](const char* name, auto& field) {
+      using T = std::decay_t<decltype(field)>;
+      if constexpr (std::is_same_v<T, double>) {
+        field = declare_parameter<double>(name, field);
+      } else if constexpr (std::is_same_v<T, bool>) {
+        field = declare_parameter<bool>(name, field);
+      } else if constexpr (std::is_same_v<T, int>) {
+        field = declare_parameter<int>(name, field);
+      } else if constexpr (std::is_same_v<T, std::uint64_t>) {
+        field = static_cast<std::uint64_t>(declare_parameter<std::int64_t>(name, static_cast<std::int64_t>(field), {"", 0.0, {}}));
+      } else if constexpr (std::is_same_v<T, FloorPolicy>) {
+        const std::string s = declare_parameter<std::string>(name, ToString(field));
+        if (!ParseFloorPolicy(s, &field)) throw std::invalid_argument(fmt::format("parameter '{}': unknown floor policy '{}'", name, s));
+      }
+    });
+    if (const std::string err = o.Validate(); !err.empty()) throw std::invalid_argument("mapper options: " + err);
+    pose_tolerance_s_ = declare_parameter<double>("pose_tolerance_s", 0.02, {"a frame needs a VIO pose this close, s", 1e-4, 1.0});
+    publish_points_ = declare_parameter<bool>("publish_points", true);
+    bt_file_ = declare_parameter<std::string>("bt_file", "", {"write the OcTree here (octovis opens it); '' = never"});
+    bt_every_ = declare_parameter<int>("bt_every_frames", 30, {"write bt_file every N frames", 1, 100000});
+    mapper_ = std::make_unique<TerrainMapper>(o);
+
+    map_pub_ = create_publisher<footfall::msg::TerrainMap>("/terrain/map", QosProfile::Reliable(1), 4);
+    points_pub_ = create_publisher<sensor_msgs::msg::PointCloud2>("/terrain/points", QosProfile::BestEffort(1), 4);
+    info_sub_ = create_subscription<sensor_msgs::msg::CameraInfo>(
+        "/camera/depth/camera_info", QosProfile::Latched(),
+        [this](const std::shared_ptr<const sensor_msgs::msg::CameraInfo>& i) { OnInfo(*i); });
+    pelvis_sub_ = create_subscription<geometry_msgs::msg::PoseStamped>(
+        "/vio/pose", QosProfile::BestEffort(10),
+        [this](const std::shared_ptr<const geometry_msgs::msg::PoseStamped>& p) { Push(*p, &pelvis_poses_); });
+    camera_sub_ = create_subscription<geometry_msgs::msg::PoseStamped>(
+        "/vio/camera_pose", QosProfile::BestEffort(10),
+        [this](const std::shared_ptr<const geometry_msgs::msg::PoseStamped>& p) { Push(*p, &camera_poses_); });
+    image_sub_ = create_subscription<sensor_msgs::msg::Image>(
+        "/camera/depth/image_raw", QosProfile::BestEffort(2),
+        [this](const std::shared_ptr<const sensor_msgs::msg::Image>& img) { OnImage(*img); });
+  }
+
+ private:
+  void OnInfo(const sensor_msgs::msg::CameraInfo& info) {
+    const auto& k = info.k();
+    if (!(k[0] > 0) || !(k[4] > 0) || info.width() == 0 || info.height() == 0) {
+      logger()->warn("CameraInfo with fx {}, fy {}, {} x {} refused", k[0], k[4], info.width(), info.height());
+      return;
+    }
+    intrinsics_.width = static_cast<int>(info.width());
+    intrinsics_.height = static_cast<int>(info.height());
+    intrinsics_.fx = k[0];
+    intrinsics_.fy = k[4];
+    intrinsics_.cx = k[2];
+    intrinsics_.cy = k[5];
+    has_info_ = true;
+  }
+
+  void Push(const geometry_msgs::msg::PoseStamped& p, PoseBuffer* buffer) {
+    if (!mc::IsValid(p.pose())) {
+      if (++bad_poses_ % 100 == 1) logger()->warn("VIO pose with NaN or a non-unit quaternion refused ({} so far)", bad_poses_);
+      return;
+    }
+    buffer->Push({mc::FromTimeMsg(p.header().stamp()), mc::FromMsg(p.pose())});
+  }
+
+  void OnImage(const sensor_msgs::msg::Image& img) {
+    if (!has_info_) {
+      if (++dropped_ % 30 == 1) logger()->warn("depth frame before CameraInfo: dropped ({} so far)", dropped_);
+      return;
+    }
+    const double stamp = mc::FromTimeMsg(img.header().stamp());
+    const std::string why = Decode(img);
+    auto msg = map_pub_->Borrow();
+    if (!why.empty()) {
+      // A bad frame gets an answer: an empty map flagged as such, never the old map again.
+      PublishEmpty(stamp, "bad frame: " + why, msg);
+      return;
+    }
+    const PoseLookup pelvis = pelvis_poses_.Lookup(stamp, pose_tolerance_s_);
+    const PoseLookup camera = camera_poses_.Lookup(stamp, pose_tolerance_s_);
+    if (!pelvis.ok || !camera.ok) {
+      ++dropped_;
+      if (dropped_ % 30 == 1)
+        logger()->warn("frame at {:.3f} s has no VIO pose within {} s ({}): dropped ({} so far)", stamp, pose_tolerance_s_,
+                       pelvis.ok ? camera.reason : pelvis.reason, dropped_);
+      return;
+    }
+    if (has_last_pose_) {
+      const PoseJump jump = CheckPoseJump(last_pose_, {stamp, pelvis.pose}, jump_limits_);
+      if (jump.jumped) logger()->warn("VIO pose jump: {}", jump.reason);
+    }
+    last_pose_ = {stamp, pelvis.pose};
+    has_last_pose_ = true;
+    DepthFrame frame;
+    frame.depth_m = depth_.data();
+    frame.size = depth_.size();
+    frame.intrinsics = intrinsics_;
+    frame.stamp_s = stamp;
+    mapper_->Process(frame, pelvis.pose.inverse() * camera.pose, &map_);
+    MapToMsg(map_, pelvis.pose, msg.get());
+    map_pub_->Publish(std::move(msg));
+    if (publish_points_ && map_.status == MapStatus::kOk) {
+      auto pts = points_pub_->Borrow();
+      PointsToMsg(map_, pts.get());
+      points_pub_->Publish(std::move(pts));
+    }
+    if (!bt_file_.empty() && map_.frame_seq % static_cast<std::uint32_t>(bt_every_) == 0 && !mapper_->WriteOctreeFile(bt_file_))
+      logger()->warn("cannot write '{}'", bt_file_);
+  }
+
+  // The image as float metres in depth_; "" or why it cannot be read.
+  std::string Decode(const sensor_msgs::msg::Image& img) {
+    if (static_cast<int>(img.width()) != intrinsics_.width || static_cast<int>(img.height()) != intrinsics_.height)
+      return fmt::format("{} x {} image, CameraInfo says {} x {}", img.width(), img.height(), intrinsics_.width, intrinsics_.height);
+    const std::size_t n = static_cast<std::size_t>(img.width()) * img.height();
+    depth_.resize(n);
+    if (img.encoding() == "32FC1") {
+      if (img.step() != img.width() * 4 || img.data().size() != n * 4) return "32FC1 image with a wrong step or size";
+      std::memcpy(depth_.data(), img.data().data(), n * 4);
+    } else if (img.encoding() == "16UC1") {
+      if (img.step() != img.width() * 2 || img.data().size() != n * 2) return "16UC1 image with a wrong step or size";
+      const auto* mm = reinterpret_cast<const std::uint16_t*>(img.data().data());
+      for (std::size_t i = 0; i < n; ++i) depth_[i] = mm[i] == 0 ? NAN : static_cast<float>(mm[i]) * 1e-3f;
+    } else {
+      return "encoding '" + img.encoding() + "' (32FC1 or 16UC1 expected)";
+    }
+    if (img.is_bigendian()) return "big-endian image";
+    return "";
+  }
+
+  void PublishEmpty(double stamp, const std::string& reason, std::shared_ptr<footfall::msg::TerrainMap>& msg) {
+    TerrainMap empty;
+    empty.geometry.stamp_s = stamp;
+    empty.status = MapStatus::kBadFrame;
+    empty.empty_reason = reason;
+    empty.frame_seq = ++bad_frames_;
+    MapToMsg(empty, Eigen::Isometry3d::Identity(), msg.get());
+    map_pub_->Publish(std::move(msg));
+    if (bad_frames_ % 30 == 1) logger()->warn("{} ({} bad frames so far)", reason, bad_frames_);
+  }
+
+  std::unique_ptr<TerrainMapper> mapper_;
+  TerrainMap map_;
+  CameraIntrinsics intrinsics_;
+  bool has_info_ = false;
+  double pose_tolerance_s_ = 0.02;
+  bool publish_points_ = true;
+  std::string bt_file_;
+  int bt_every_ = 30;
+  PoseBuffer pelvis_poses_, camera_poses_;
+  PoseJumpLimits jump_limits_;
+  StampedPose last_pose_;
+  bool has_last_pose_ = false;
+  std::vector<float> depth_;
+  std::uint64_t dropped_ = 0, bad_poses_ = 0;
+  std::uint32_t bad_frames_ = 0;
+  std::shared_ptr<runtime::Publisher<footfall::msg::TerrainMap>> map_pub_;
+  std::shared_ptr<runtime::Publisher<sensor_msgs::msg::PointCloud2>> points_pub_;
+  std::shared_ptr<runtime::Subscription<sensor_msgs::msg::CameraInfo>> info_sub_;
+  std::shared_ptr<runtime::Subscription<geometry_msgs::msg::PoseStamped>> pelvis_sub_, camera_sub_;
+  std::shared_ptr<runtime::Subscription<sensor_msgs::msg::Image>> image_sub_;
+};
+
+}  // namespace footfall::mapping
+
+FOOTFALL_REGISTER_COMPONENT(footfall::mapping::TerrainMapperComponent)
