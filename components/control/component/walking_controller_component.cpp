@@ -55,6 +55,10 @@ class WalkingControllerComponent : public runtime::Component {
         declare_parameter<double>("max_landing_change_m", o.buffer.max_landing_change_m, {"mid-swing landing change bound, m", 0.0, 2.0});
     o.buffer.min_swing_time_left_s =
         declare_parameter<double>("min_swing_time_left_s", o.buffer.min_swing_time_left_s, {"least swing time left for a change, s", 0.0, 1.0});
+    o.buffer.first_swing_side = declare_parameter<std::string>("first_swing_side", "left",
+                                                               {"foot that swings first from standing", {}, {}, {"left", "right"}}) == "left"
+                                    ? Side::kLeft
+                                    : Side::kRight;
     o.planner_timeout_s = declare_parameter<double>("planner_timeout_s", o.planner_timeout_s, {"stop after a request unanswered this long, s", 0.0, 60.0});
     walk_speed_ = declare_parameter<double>("walk_speed", 0.3, {"commanded forward speed, m/s", -0.5, 1.0});
     start_after_s_ = declare_parameter<double>("start_after_s", 1.5, {"stand this long before walking, s", 0.0, 60.0});

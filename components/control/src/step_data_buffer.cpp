@@ -72,7 +72,7 @@ GaitPhase StepDataBuffer::PhaseAt(double t) const {
 
 Side StepDataBuffer::stance_side(double /*t*/) const {
   if (count_ > 0) return Other(steps_[0].side);
-  return has_landed_ ? last_landed_ : Side::kLeft;
+  return has_landed_ ? last_landed_ : Other(options_.first_swing_side);
 }
 
 int StepDataBuffer::BuildSegments(std::array<Segment, 2 * kCapacity + 2>& seg) const {

@@ -40,6 +40,14 @@ void DrawFootsteps(const ScenarioRunResult& r, const std::string& path) {
     y0 = std::min(y0, b.pose.translation().y() - hx);
     y1 = std::max(y1, b.pose.translation().y() + hx);
   }
+  auto grow = [&](const Eigen::Vector3d& c) {
+    x0 = std::min(x0, c.x() - 0.2);
+    x1 = std::max(x1, c.x() + 0.2);
+    y0 = std::min(y0, c.y() - 0.2);
+    y1 = std::max(y1, c.y() + 0.2);
+  };
+  for (const auto& t : r.touchdowns) grow(t.sole);
+  for (const auto& p : r.planned) grow(p.world);
   const double s = 200.0;  // px per m
   const int W = static_cast<int>((x1 - x0) * s) + 20, H = static_cast<int>((y1 - y0) * s) + 60;
   cv::Mat img(H, W, CV_8UC3, cv::Scalar(245, 245, 245));
@@ -63,6 +71,13 @@ void DrawFootsteps(const ScenarioRunResult& r, const std::string& path) {
     const double yaw = std::atan2(b.pose.linear()(1, 0), b.pose.linear()(0, 0));
     const int shade = 200 - static_cast<int>(std::clamp(b.pose.translation().z() + 0.5 * b.size.z(), 0.0, 0.4) * 300);
     rect(b.pose.translation(), yaw, b.size.x(), b.size.y(), cv::Scalar(shade, shade, shade), -1);
+  }
+  // A stone an event moved: its start outline, thin and dark.
+  for (std::size_t i = 0; i < r.boxes_start.size() && i < r.boxes.size(); ++i) {
+    const auto& b0 = r.boxes_start[i];
+    if (b0.name == "floor" || (b0.pose.translation() - r.boxes[i].pose.translation()).norm() < 1e-3) continue;
+    rect(b0.pose.translation(), std::atan2(b0.pose.linear()(1, 0), b0.pose.linear()(0, 0)), b0.size.x(), b0.size.y(),
+         cv::Scalar(90, 90, 90), 1);
   }
   // Planned steps: thin outlines, blue for answers to requests, orange for revisions.
   for (const auto& p : r.planned)

@@ -141,7 +141,7 @@ ScenarioRunResult RunScenario(const ScenarioRunOptions& options) {
   Observer observer(oo, &r, &robot->robot());
   Judge judge(scenario);
   TouchdownRecorder touchdowns;
-  for (const auto& b : robot->robot().boxes()) r.boxes.push_back(b);
+  r.boxes_start = robot->robot().boxes();
 
   graph.Start();
   const auto wall0 = std::chrono::steady_clock::now();
@@ -190,6 +190,7 @@ ScenarioRunResult RunScenario(const ScenarioRunOptions& options) {
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   r.distance_m = sim.truth().pelvis.translation().x() - start_x;
   r.mean_speed_mps = r.sim_time_s > 0 ? r.distance_m / r.sim_time_s : 0.0;
+  r.boxes = sim.boxes();  // where the terrain ended up (a moved stone is drawn moved)
   r.touchdowns = touchdowns.touchdowns();
   r.steps = touchdowns.steps();
   return r;

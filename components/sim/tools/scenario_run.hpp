@@ -56,8 +56,8 @@ struct ScenarioRunResult {
   std::vector<Touchdown> touchdowns;
   std::vector<PlannedStep> planned;
   TimeSeries series;
-  std::vector<std::pair<std::string, Eigen::Vector3d>> box_centres;  ///< for the picture
-  std::vector<Box> boxes;
+  std::vector<Box> boxes;        ///< terrain at the end of the run
+  std::vector<Box> boxes_start;  ///< terrain at the start (differs where an event moved a stone)
 };
 
 /// Runs one trial. Throws only for a bad scenario or graph (with the file's message);

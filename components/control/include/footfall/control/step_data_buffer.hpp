@@ -26,6 +26,10 @@ struct StepDataBufferOptions {
   double start_delay_s = 1.0;          ///< from standing: wait before the ZMP moves, so the
                                        ///< preview sees the start coming (its reaction time), s
   double start_shift_s = 0.5;          ///< ZMP shift from standing to the first stance foot, s
+  /// From standing with no step taken yet, the foot that swings first (the other one is
+  /// the stance foot of the first footstep request). Scenario courses put step 1 on the
+  /// left (+y) side.
+  Side first_swing_side = Side::kLeft;
   double final_shift_s = 0.5;          ///< least time to bring the ZMP back to mid-feet, s
   std::string Validate() const;        ///< empty when valid, else field and value
 };
