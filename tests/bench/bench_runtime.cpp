@@ -129,58 +129,113 @@ void Reliable(Q& q, int depth) {
   q.data_sharing().off();
 }
 
+struct PingPongResult {
+  std::vector<double> one_way_us;
+  int lost = 0;
+};
+
+// Plain Fast DDS endpoints of type T in their own participant: a writer on `out` and a
+// reader on `in` (the same topic for intra-process delivery) whose listener either
+// timestamps each arrival (keeping the sample's sequence number) or, for the pong side,
+// writes the sample straight back on `out`.
+template <class T>
+struct PlainDdsEndpoints {
+  struct Listener : fdds::DataReaderListener {
+    std::function<std::uint64_t(const T&)> seq;
+    fdds::DataWriter* echo = nullptr;
+    std::atomic<double> at{0};
+    std::atomic<std::uint64_t> last{UINT64_MAX};
+    T s;
+    void on_data_available(fdds::DataReader* r) override {
+      fdds::SampleInfo info;
+      while (r->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
+        if (!info.valid_data) continue;
+        if (echo) {
+          echo->write(&s);
+          continue;
+        }
+        at.store(NowUs());
+        last.store(seq(s));
+      }
+    }
+  } listener;
+  fdds::DomainParticipant* participant = nullptr;
+  fdds::DataWriter* writer = nullptr;
+  fdds::DataReader* reader = nullptr;
+
+  PlainDdsEndpoints(bool shm, bool udp, const std::string& out, const std::string& in,
+                    std::function<std::uint64_t(const T&)> seq, bool echo) {
+    participant = fdds::DomainParticipantFactory::get_instance()->create_participant(kDomain, ParticipantQos(shm, udp));
+    fdds::TypeSupport ts(new typename fr::MessageTraits<T>::PubSubType());
+    ts.register_type(participant);
+    auto* out_t = participant->create_topic(out, ts.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    auto* in_t = in == out ? out_t : participant->create_topic(in, ts.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    fdds::DataWriterQos wq = fdds::DATAWRITER_QOS_DEFAULT;
+    fdds::DataReaderQos rq = fdds::DATAREADER_QOS_DEFAULT;
+    Reliable(wq, 1);
+    Reliable(rq, 1);
+    listener.seq = std::move(seq);
+    writer = participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT)->create_datawriter(out_t, wq);
+    if (echo) listener.echo = writer;
+    reader = participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT)->create_datareader(in_t, rq, &listener);
+  }
+  ~PlainDdsEndpoints() {
+    reader->set_listener(nullptr);
+    participant->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant);
+  }
+  bool Matched() {
+    fdds::PublicationMatchedStatus ps;
+    fdds::SubscriptionMatchedStatus ss;
+    writer->get_publication_matched_status(ps);
+    reader->get_subscription_matched_status(ss);
+    return ps.current_count > 0 && ss.current_count > 0;
+  }
+};
+
+// Sends n + warm-up samples one at a time, each after the previous came back; records
+// (arrival - send) / `divisor`. `send(i)` publishes sample i; `last`/`at` are the
+// receiver's sequence number and arrival time.
+template <class Send>
+PingPongResult MeasureRoundTrips(int n, int warmup, double divisor, Send send, const std::atomic<std::uint64_t>& last,
+                                 const std::atomic<double>& at) {
+  PingPongResult r;
+  r.one_way_us.reserve(static_cast<std::size_t>(n));
+  for (int i = 0; i < n + warmup; ++i) {
+    const double t0 = NowUs();
+    send(static_cast<std::uint32_t>(i));
+    const double deadline = t0 + 1e6;
+    while (last.load() != static_cast<std::uint64_t>(i) && NowUs() < deadline) std::this_thread::yield();
+    if (last.load() != static_cast<std::uint64_t>(i)) {
+      ++r.lost;
+      continue;
+    }
+    if (i >= warmup) r.one_way_us.push_back((at.load() - t0) / divisor);
+  }
+  return r;
+}
+
 // Plain Fast DDS: a writer and a reader of RobotState in one participant (Fast DDS's own
 // intra-process delivery), the listener timestamps each take.
 std::vector<double> PlainDdsIntraProcess(int n) {
-  auto* factory = fdds::DomainParticipantFactory::get_instance();
-  auto* p = factory->create_participant(kDomain, ParticipantQos(true, true));
-  fdds::TypeSupport ts(new fr::MessageTraits<RobotState>::PubSubType());
-  ts.register_type(p);
-  auto* topic = p->create_topic("rt/bench/robot_state", ts.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-  fdds::DataWriterQos wq = fdds::DATAWRITER_QOS_DEFAULT;
-  fdds::DataReaderQos rq = fdds::DATAREADER_QOS_DEFAULT;
-  Reliable(wq, 1);
-  Reliable(rq, 1);
-  struct L : fdds::DataReaderListener {
-    std::atomic<double> at{0};
-    std::atomic<std::uint64_t> last{UINT64_MAX};
-    RobotState s;
-    void on_data_available(fdds::DataReader* r) override {
-      fdds::SampleInfo info;
-      while (r->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK)
-        if (info.valid_data) {
-          at.store(NowUs());
-          last.store(s.tick());
-        }
-    }
-  } listener;
-  auto* writer = p->create_publisher(fdds::PUBLISHER_QOS_DEFAULT)->create_datawriter(topic, wq);
-  auto* reader = p->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT)->create_datareader(topic, rq, &listener);
+  PlainDdsEndpoints<RobotState> e(true, true, "rt/bench/robot_state", "rt/bench/robot_state",
+                                  [](const RobotState& m) { return m.tick(); }, false);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  std::vector<double> lat;
   RobotState m;
-  for (int i = 0; i < n; ++i) {
-    m.tick(static_cast<std::uint64_t>(i));
-    const double t0 = NowUs();
-    writer->write(&m);
-    const double deadline = t0 + 1e6;
-    while (listener.last.load() != static_cast<std::uint64_t>(i) && NowUs() < deadline) std::this_thread::yield();
-    lat.push_back(listener.at.load() - t0);
-  }
-  reader->set_listener(nullptr);
-  p->delete_contained_entities();
-  factory->delete_participant(p);
-  return lat;
+  return MeasureRoundTrips(
+             n, 0, 1.0,
+             [&](std::uint32_t i) {
+               m.tick(i);
+               e.writer->write(&m);
+             },
+             e.listener.last, e.listener.at)
+      .one_way_us;
 }
 
 // ---------------------------------------------------------------------------------
 // 2. Cross-process ping-pong. Topics /bench/ping and /bench/pong carry FootstepPlan;
 // request_seq is the sequence number.
 
-struct PingPongResult {
-  std::vector<double> one_way_us;
-  int lost = 0;
-};
 
 // The pong side through Footfall: an inline subscription republishes each ping.
 int PongFootfall(bool shm, bool udp) {
@@ -204,27 +259,8 @@ int PongFootfall(bool shm, bool udp) {
 
 // The pong side in plain Fast DDS, same structure: the listener writes the pong.
 int PongPlain(bool shm, bool udp) {
-  auto* factory = fdds::DomainParticipantFactory::get_instance();
-  auto* p = factory->create_participant(kDomain, ParticipantQos(shm, udp));
-  fdds::TypeSupport ts(new fr::MessageTraits<FootstepPlan>::PubSubType());
-  ts.register_type(p);
-  auto* ping = p->create_topic("rt/bench/plain_ping", ts.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-  auto* pong = p->create_topic("rt/bench/plain_pong", ts.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-  fdds::DataWriterQos wq = fdds::DATAWRITER_QOS_DEFAULT;
-  fdds::DataReaderQos rq = fdds::DATAREADER_QOS_DEFAULT;
-  Reliable(wq, 1);
-  Reliable(rq, 1);
-  struct L : fdds::DataReaderListener {
-    fdds::DataWriter* w = nullptr;
-    FootstepPlan s;
-    void on_data_available(fdds::DataReader* r) override {
-      fdds::SampleInfo info;
-      while (r->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK)
-        if (info.valid_data) w->write(&s);
-    }
-  } listener;
-  listener.w = p->create_publisher(fdds::PUBLISHER_QOS_DEFAULT)->create_datawriter(pong, wq);
-  p->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT)->create_datareader(ping, rq, &listener);
+  PlainDdsEndpoints<FootstepPlan> e(shm, udp, "rt/bench/plain_pong", "rt/bench/plain_ping",
+                                    [](const FootstepPlan& m) { return m.request_seq(); }, true);
   pause();
   return 0;
 }
@@ -256,7 +292,7 @@ PingPongResult PingFootfall(const char* self, bool shm, bool udp, int n) {
   co.name = "ping";
   fr::Component c(co);
   std::atomic<double> at{0};
-  std::atomic<std::uint32_t> last{UINT32_MAX};
+  std::atomic<std::uint64_t> last{UINT64_MAX};
   auto pub = c.create_publisher<FootstepPlan>("/bench/ping", fr::QosProfile::Reliable(1));
   auto sub = c.create_subscription<FootstepPlan>(
       "/bench/pong", fr::QosProfile::Reliable(1),
@@ -269,79 +305,37 @@ PingPongResult PingFootfall(const char* self, bool shm, bool udp, int n) {
   while ((pub->remote_readers() < 1 || sub->remote_writers() < 1) && NowUs() < wait_end)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  PingPongResult r;
   auto msg = std::make_shared<FootstepPlan>(SamplePlan());
-  for (int i = 0; i < n + 200; ++i) {
-    auto m = std::make_shared<FootstepPlan>(*msg);
-    m->request_seq(static_cast<std::uint32_t>(i));
-    const double t0 = NowUs();
-    pub->Publish(std::shared_ptr<const FootstepPlan>(std::move(m)));
-    const double deadline = t0 + 1e6;
-    while (last.load() != static_cast<std::uint32_t>(i) && NowUs() < deadline) std::this_thread::yield();
-    if (last.load() != static_cast<std::uint32_t>(i)) {
-      ++r.lost;
-      continue;
-    }
-    if (i >= 200) r.one_way_us.push_back((at.load() - t0) / 2.0);
-  }
+  auto r = MeasureRoundTrips(
+      n, 200, 2.0,
+      [&](std::uint32_t i) {
+        auto m = std::make_shared<FootstepPlan>(*msg);
+        m->request_seq(i);
+        pub->Publish(std::shared_ptr<const FootstepPlan>(std::move(m)));
+      },
+      last, at);
   StopPong(pong);
   return r;
 }
 
 PingPongResult PingPlain(const char* self, bool shm, bool udp, int n) {
   const pid_t pong = StartPong(self, "plain", shm ? "shm" : "udp");
-  auto* factory = fdds::DomainParticipantFactory::get_instance();
-  auto* p = factory->create_participant(kDomain, ParticipantQos(shm, udp));
-  fdds::TypeSupport ts(new fr::MessageTraits<FootstepPlan>::PubSubType());
-  ts.register_type(p);
-  auto* ping = p->create_topic("rt/bench/plain_ping", ts.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-  auto* pong_t = p->create_topic("rt/bench/plain_pong", ts.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-  fdds::DataWriterQos wq = fdds::DATAWRITER_QOS_DEFAULT;
-  fdds::DataReaderQos rq = fdds::DATAREADER_QOS_DEFAULT;
-  Reliable(wq, 1);
-  Reliable(rq, 1);
-  struct L : fdds::DataReaderListener {
-    std::atomic<double> at{0};
-    std::atomic<std::uint32_t> last{UINT32_MAX};
-    FootstepPlan s;
-    void on_data_available(fdds::DataReader* r) override {
-      fdds::SampleInfo info;
-      while (r->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK)
-        if (info.valid_data) {
-          at.store(NowUs());
-          last.store(s.request_seq());
-        }
-    }
-  } listener;
-  auto* writer = p->create_publisher(fdds::PUBLISHER_QOS_DEFAULT)->create_datawriter(ping, wq);
-  auto* reader = p->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT)->create_datareader(pong_t, rq, &listener);
-  const double wait_end = NowUs() + 10e6;
-  fdds::PublicationMatchedStatus ps;
-  fdds::SubscriptionMatchedStatus ss;
-  while (NowUs() < wait_end) {
-    writer->get_publication_matched_status(ps);
-    reader->get_subscription_matched_status(ss);
-    if (ps.current_count > 0 && ss.current_count > 0) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
   PingPongResult r;
-  FootstepPlan m = SamplePlan();
-  for (int i = 0; i < n + 200; ++i) {
-    m.request_seq(static_cast<std::uint32_t>(i));
-    const double t0 = NowUs();
-    writer->write(&m);
-    const double deadline = t0 + 1e6;
-    while (listener.last.load() != static_cast<std::uint32_t>(i) && NowUs() < deadline) std::this_thread::yield();
-    if (listener.last.load() != static_cast<std::uint32_t>(i)) {
-      ++r.lost;
-      continue;
-    }
-    if (i >= 200) r.one_way_us.push_back((listener.at.load() - t0) / 2.0);
+  {
+    PlainDdsEndpoints<FootstepPlan> e(shm, udp, "rt/bench/plain_ping", "rt/bench/plain_pong",
+                                      [](const FootstepPlan& m) { return m.request_seq(); }, false);
+    const double wait_end = NowUs() + 10e6;
+    while (!e.Matched() && NowUs() < wait_end) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    FootstepPlan m = SamplePlan();
+    r = MeasureRoundTrips(
+        n, 200, 2.0,
+        [&](std::uint32_t i) {
+          m.request_seq(i);
+          e.writer->write(&m);
+        },
+        e.listener.last, e.listener.at);
   }
-  reader->set_listener(nullptr);
-  p->delete_contained_entities();
-  factory->delete_participant(p);
   StopPong(pong);
   return r;
 }

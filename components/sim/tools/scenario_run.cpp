@@ -119,9 +119,17 @@ ScenarioRunResult RunScenario(const ScenarioRunOptions& options) {
   robot_node->parameters.Set("scenario", options.scenario_path, "footfall scenario");
   robot_node->parameters.Set("trial", static_cast<std::int64_t>(options.trial), "footfall scenario --trial");
   robot_node->parameters.Set("realtime", false, "footfall scenario");
+  // Trial i: every noise source of the graph draws from seed S + i.
+  const auto trial_seed = static_cast<std::int64_t>(scenario.seed) + options.trial;
+  for (const char* noisy : {"depth_camera", "vio"})
+    if (auto* n = FindNode(cfg, noisy); n && !n->parameters.Has("seed")) n->parameters.Set("seed", trial_seed, "footfall scenario --trial");
   if (auto* ctrl = FindNode(cfg, "walking_controller")) ctrl->parameters.Set("walk_speed", scenario.robot.speed, "scenario robot.speed");
   if (auto* mapper = FindNode(cfg, "terrain_mapper"); mapper && scenario.forbidden_ground && !mapper->parameters.Has("floor_policy"))
     mapper->parameters.Set("floor_policy", std::string("forbid_lowest"), "scenario forbidden_ground");
+  // Lock step is deterministic only if no stage stops on wall time: the planner then ends
+  // on its sample budget alone (its time budget would make plans depend on machine load).
+  if (auto* planner = FindNode(cfg, "footstep_planner"); planner && !options.realtime && !planner->parameters.Has("time_budget_us"))
+    planner->parameters.Set("time_budget_us", 1e7, "footfall scenario (lock step: sample budget only)");
   for (const auto& [key, text] : options.params) {
     const auto dot = key.find('.');
     fr::NodeConfig* node = dot == std::string::npos ? nullptr : FindNode(cfg, key.substr(0, dot));

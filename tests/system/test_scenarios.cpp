@@ -1,0 +1,109 @@
+// The paper's three experiments (and flat ground) walked by the whole graph in one
+// process: simulated camera and VIO -> terrain mapper -> footstep planner -> walking
+// controller -> MuJoCo biped, judged by the simulator's truth. Lock step: deterministic.
+#include <gtest/gtest.h>
+
+#include "footfall/sim/scenario.hpp"
+#include "scenario_run.hpp"
+
+namespace fs = footfall::sim;
+
+namespace {
+
+fs::ScenarioRunOptions Options(const std::string& scenario) {
+  fs::ScenarioRunOptions o;
+  o.scenario_path = FOOTFALL_SOURCE_DIR "/launch_configs/scenarios/" + scenario + ".yaml";
+  o.graph_path = FOOTFALL_SOURCE_DIR "/launch_configs/default.yaml";
+  o.progress = false;
+  return o;
+}
+
+// Every executed footstep landed on a terrain box, none on forbidden ground.
+void ExpectEveryStepOnTerrain(const fs::ScenarioRunResult& r) {
+  for (const auto& t : r.touchdowns) {
+    EXPECT_FALSE(t.forbidden) << "step at t = " << t.time_s << " landed on forbidden ground";
+    EXPECT_GE(t.box, 1) << "step at t = " << t.time_s << " touched no terrain box";
+  }
+}
+
+}  // namespace
+
+TEST(Scenarios, FlatGroundThreeMetresAtWalkingSpeed) {
+  const auto r = fs::RunScenario(Options("flat"));
+  EXPECT_EQ(r.outcome, "success") << r.reason;
+  EXPECT_GE(r.distance_m, 3.0);
+  EXPECT_GE(r.steps, 8);
+  EXPECT_EQ(r.plans_failed, 0);
+}
+
+TEST(Scenarios, SteppingStonesCrossedWithoutAMisstep) {
+  const auto r = fs::RunScenario(Options("stepping_stones"));
+  ASSERT_EQ(r.outcome, "success") << r.reason;
+  ExpectEveryStepOnTerrain(r);
+  // Continuous walking: no stop on the stones (the paper's 0.3 m/s over 3 m).
+  EXPECT_GT(r.distance_m / r.sim_time_s, 0.2);
+  // Perception in the loop: the planner answered from maps.
+  EXPECT_GT(r.plans, 10);
+  EXPECT_FALSE(r.mapping_us.empty());
+}
+
+TEST(Scenarios, MovingStoneTriggersARevisedLandingMidSwing) {
+  const auto r = fs::RunScenario(Options("moving_stone"));
+  ASSERT_EQ(r.outcome, "success") << r.reason;
+  ExpectEveryStepOnTerrain(r);
+  // The planner pushed a revision after the stone moved, and it reached the controller
+  // within the swing.
+  ASSERT_EQ(r.terrain_change_to_swing_ms.size(), 1u);
+  EXPECT_LT(r.terrain_change_to_swing_ms[0], 200.0);
+  // The foot that landed on the moved stone is on its new position, not the old one.
+  const fs::Scenario sc = fs::LoadScenario(FOOTFALL_SOURCE_DIR "/launch_configs/scenarios/moving_stone.yaml");
+  const int s4 = sc.FindBox("s4") + 1;  // world box index: 0 is the floor
+  bool landed = false;
+  for (const auto& t : r.touchdowns) {
+    if (t.box != s4) continue;
+    landed = true;
+    const auto& moved = r.boxes[static_cast<std::size_t>(s4)];
+    EXPECT_LT(std::abs(t.sole.x() - moved.pose.translation().x()), 0.5 * moved.size.x() - 0.05)
+        << "sole x " << t.sole.x() << " vs moved stone centre " << moved.pose.translation().x();
+  }
+  EXPECT_TRUE(landed) << "no foot landed on s4";
+}
+
+TEST(Scenarios, NarrowPathWalkedOneFootAheadOfTheOther) {
+  auto o = Options("narrow_path");
+  o.params["terrain_mapper.preset"] = "narrow_path";  // 0.5 cm map on a reduced region, as in the paper
+  const auto r = fs::RunScenario(o);
+  ASSERT_EQ(r.outcome, "success") << r.reason;
+  ExpectEveryStepOnTerrain(r);
+}
+
+TEST(Scenarios, LockStepRunsAreDeterministic) {
+  const auto a = fs::RunScenario(Options("stepping_stones"));
+  const auto b = fs::RunScenario(Options("stepping_stones"));
+  ASSERT_EQ(a.touchdowns.size(), b.touchdowns.size());
+  for (std::size_t i = 0; i < a.touchdowns.size(); ++i) {
+    EXPECT_EQ(a.touchdowns[i].time_s, b.touchdowns[i].time_s);
+    EXPECT_EQ(a.touchdowns[i].sole, b.touchdowns[i].sole) << "step " << i;
+  }
+  ASSERT_EQ(a.series.com.size(), b.series.com.size());
+  for (std::size_t i = 0; i < a.series.com.size(); ++i) ASSERT_EQ(a.series.com[i], b.series.com[i]) << "sample " << i;
+  EXPECT_EQ(a.plans, b.plans);
+  EXPECT_EQ(a.replans, b.replans);
+}
+
+TEST(Scenarios, BadScenarioFileIsAPreciseError) {
+  auto o = Options("flat");
+  o.scenario_path = "/nonexistent/scenario.yaml";
+  EXPECT_THROW(fs::RunScenario(o), std::exception);
+}
+
+TEST(Scenarios, UnknownParameterOverrideNamesTheComponent) {
+  auto o = Options("flat");
+  o.params["no_such_component.x"] = "1";
+  try {
+    fs::RunScenario(o);
+    FAIL() << "ran";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("no component 'no_such_component'"), std::string::npos) << e.what();
+  }
+}
