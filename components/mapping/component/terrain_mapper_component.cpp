@@ -120,7 +120,10 @@ class TerrainMapperComponent : public runtime::Component {
     frame.size = depth_.size();
     frame.intrinsics = intrinsics_;
     frame.stamp_s = stamp;
-    mapper_->Process(frame, pelvis.pose.inverse() * camera.pose, &map_);
+    // The core wants the optical frame in the LEVELLED base frame (the map's frame, which
+    // the planner places with LevelledFrame(base_pose)); the pelvis frame itself pitches
+    // and rolls a few degrees every step, which would tilt the map.
+    mapper_->Process(frame, LevelledFrame(pelvis.pose).inverse() * camera.pose, &map_);
     MapToMsg(map_, pelvis.pose, msg.get());
     map_pub_->Publish(std::move(msg));
     if (publish_points_ && map_.status == MapStatus::kOk) {

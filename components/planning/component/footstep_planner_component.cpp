@@ -110,10 +110,12 @@ class FootstepPlannerComponent : public runtime::Component {
   void OnMap(const footfall::msg::TerrainMap& m) {
     if (m.header().frame_id() != "base_level") {
       logger()->warn("TerrainMap in frame '{}' refused (base_level expected)", m.header().frame_id());
+      has_map_ = false;  // as for a malformed map: the newest map is unusable, so is the older one
       return;
     }
     if (!mc::IsValid(m.base_pose()) && !m.empty()) {
       logger()->warn("TerrainMap with an invalid base pose refused");
+      has_map_ = false;
       return;
     }
     if (const std::string why = mapping::GeometryFromMsg(m, &map_); !why.empty()) {

@@ -80,6 +80,14 @@ RobotComponent::~RobotComponent() { OnStop(); }
 
 void RobotComponent::OnCommand(const std::shared_ptr<const JointCommand>& cmd) {
   // Validate before the robot acts: a command must answer a recent state and be finite.
+  if (cmd->tick() > robot_->tick()) {
+    // Answers no state this robot published (another run's controller, a corrupt tick);
+    // checked first so a huge tick cannot wrap the age test below into "recent".
+    ++rejected_;
+    if (rejected_ == 1 || rejected_ % 1000 == 0)
+      logger()->warn("JointCommand for future tick {} at tick {} refused ({} so far)", cmd->tick(), robot_->tick(), rejected_);
+    return;
+  }
   if (cmd->tick() + static_cast<std::uint64_t>(max_command_age_) < robot_->tick()) {
     ++stale_;
     if (stale_ == 1 || stale_ % 1000 == 0)

@@ -25,7 +25,8 @@ class RobotComponent : public runtime::Component {
   void StepOnce();
 
   const SimRobot& robot() const { return *robot_; }
-  /// Commands refused (non-finite, wrong size) or stale (answering an old tick).
+  /// Commands refused (non-finite, unknown mode, a tick not yet published) or stale
+  /// (answering a tick more than max_command_age_ticks old).
   std::uint64_t commands_rejected() const { return rejected_; }
   std::uint64_t commands_stale() const { return stale_; }
   std::uint64_t commands_applied() const { return applied_; }

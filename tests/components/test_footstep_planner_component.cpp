@@ -1,0 +1,265 @@
+// footstep_planner adapter: every request gets an answer; a request or map it cannot use
+// gives FootstepPlan status 2 (REJECTED) with a reason and no steps, never an empty OK;
+// a good map and request give an OK plan relative to the stance sole.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "component_harness.hpp"
+#include "footfall/msg_conversion/geometry.hpp"
+#include "map_conversion.hpp"
+
+namespace footfall::components_test {
+namespace {
+
+namespace mc = footfall::msg_conversion;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr std::uint8_t kOk = 0, kRejected = 2;
+
+// A flat floor at z = 0 of the levelled base frame, x in [-0.5, 2], y in [-1, 1], 1 cm.
+footfall::msg::TerrainMap FloorMap(double stamp) {
+  mapping::TerrainMap map;
+  auto& g = map.geometry;
+  g.stamp_s = stamp;
+  g.empty = false;
+  g.grid.Reset(-0.5, -1.0, 0.01, 250, 200);
+  for (int iy = 0; iy < g.grid.height; ++iy)
+    for (int ix = 0; ix < g.grid.width; ++ix) {
+      const std::size_t k = static_cast<std::size_t>(iy * g.grid.width + ix);
+      const Eigen::Vector2d c = g.grid.CellCenter(ix, iy);
+      g.grid.region[k] = 0;
+      g.grid.surface_z[k] = 0.0f;
+      g.grid.edge_distance[k] = static_cast<float>(std::min({c.x() + 0.5, 2.0 - c.x(), c.y() + 1.0, 1.0 - c.y()}));
+    }
+  terrain::PlanarRegion r;
+  r.id = 0;
+  r.plane = Eigen::Vector4d(0, 0, 1, 0);
+  r.boundary = {{-0.5, -1.0}, {2.0, -1.0}, {2.0, 1.0}, {-0.5, 1.0}};
+  r.area = 5.0;
+  r.centroid = Eigen::Vector3d(0.75, 0, 0);
+  g.regions.push_back(r);
+  map.status = mapping::MapStatus::kOk;
+  map.frame_seq = 1;
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translation() = Eigen::Vector3d(0, 0, 0.8);
+  footfall::msg::TerrainMap msg;
+  mapping::MapToMsg(map, base, &msg);
+  return msg;
+}
+
+footfall::msg::FootstepRequest Request(double stamp, std::uint32_t seq) {
+  footfall::msg::FootstepRequest r;
+  r.header().stamp(mc::ToTimeMsg(stamp));
+  r.header().frame_id("base_level");
+  r.seq(seq);
+  auto& s = r.stance();
+  s.side(1);  // right foot stands, the left swings
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(0.0, -0.1, 0.0);
+  s.pose(mc::ToPoseMsg(T));
+  s.single_support_s(0.5);
+  s.double_support_s(0.2);
+  s.swing_height(0.05);
+  s.region_id(-1);
+  r.swing_target(s);
+  r.swing_target().side(0);
+  r.command(mc::ToVector3Msg({0.3, 0.0, 0.0}));
+  r.time_to_touchdown_s(0.2);
+  r.max_steps(0);
+  return r;
+}
+
+class FootstepPlannerComponentTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    planner_ = &g_.Add("footfall::planning::FootstepPlannerComponent", "footstep_planner");
+    log_ = std::make_unique<LogCapture>(planner_->logger());
+    map_pub_ = &g_.Pub<footfall::msg::TerrainMap>("/terrain/map", QosProfile::Reliable(1));
+    vio_pub_ = &g_.Pub<geometry_msgs::msg::PoseStamped>("/vio/pose", QosProfile::BestEffort(10));
+    request_pub_ = &g_.Pub<footfall::msg::FootstepRequest>("/planning/request", QosProfile::Reliable(4));
+    plans_ = &g_.Capture<footfall::msg::FootstepPlan>("/planning/footsteps", QosProfile::Reliable(8));
+    g_.Start();
+    g_.AdvanceTo(1.0);
+    Eigen::Isometry3d pelvis = Eigen::Isometry3d::Identity();
+    pelvis.translation() = Eigen::Vector3d(0, 0, 0.8);
+    for (double t : {0.99, 1.0, 1.01}) {
+      geometry_msgs::msg::PoseStamped p;
+      p.header().stamp(mc::ToTimeMsg(t));
+      p.header().frame_id("vio_odom");
+      p.pose(mc::ToPoseMsg(pelvis));
+      g_.Publish(*vio_pub_, p);
+    }
+    g_.Spin();
+  }
+
+  void SendMap(const footfall::msg::TerrainMap& m) {
+    g_.Publish(*map_pub_, m);
+    g_.Spin();
+  }
+
+  // One request in; exactly one plan out.
+  const footfall::msg::FootstepPlan* Ask(const footfall::msg::FootstepRequest& r) {
+    plans_->clear();
+    g_.Publish(*request_pub_, r);
+    g_.Spin();
+    EXPECT_EQ(plans_->size(), 1u) << log_->All();
+    return plans_->empty() ? nullptr : &plans_->back();
+  }
+
+  void ExpectRejected(const footfall::msg::FootstepRequest& r, const std::string& reason_part) {
+    const auto* p = Ask(r);
+    ASSERT_NE(p, nullptr);
+    EXPECT_EQ(p->status(), kRejected) << p->reason();
+    EXPECT_EQ(p->request_seq(), r.seq());
+    EXPECT_FALSE(p->reason().empty());
+    EXPECT_NE(p->reason().find(reason_part), std::string::npos) << "reason: " << p->reason();
+    EXPECT_TRUE(p->steps().empty());
+  }
+
+  Graph g_;
+  runtime::Component* planner_ = nullptr;
+  std::unique_ptr<LogCapture> log_;
+  runtime::Publisher<footfall::msg::TerrainMap>* map_pub_ = nullptr;
+  runtime::Publisher<geometry_msgs::msg::PoseStamped>* vio_pub_ = nullptr;
+  runtime::Publisher<footfall::msg::FootstepRequest>* request_pub_ = nullptr;
+  Inbox<footfall::msg::FootstepPlan>* plans_ = nullptr;
+};
+
+TEST_F(FootstepPlannerComponentTest, GoodMapAndRequestGiveOkPlanRelativeToStanceSole) {
+  SendMap(FloorMap(1.0));
+  const auto* p = Ask(Request(1.0, 7));
+  ASSERT_NE(p, nullptr);
+  ASSERT_EQ(p->status(), kOk) << p->reason();
+  EXPECT_TRUE(p->reason().empty());
+  EXPECT_EQ(p->header().frame_id(), "stance_foot");
+  EXPECT_EQ(p->request_seq(), 7u);
+  EXPECT_FALSE(p->unsolicited());
+  ASSERT_GE(p->steps().size(), 2u);
+  ASSERT_LE(p->steps().size(), 4u);
+  for (std::size_t i = 0; i < p->steps().size(); ++i) {
+    const auto& s = p->steps()[i];
+    EXPECT_TRUE(mc::IsValid(s.pose())) << "step " << i;
+    EXPECT_EQ(s.side(), i % 2 == 0 ? 0 : 1) << "step " << i << " alternates, the left first";
+    EXPECT_NEAR(s.pose().position().z(), 0.0, 0.01) << "step " << i << " on the flat floor";
+  }
+  // The landing step, in the stance (right) sole's frame: ahead within reach, to the left.
+  const auto& first = p->steps()[0].pose().position();
+  EXPECT_GE(first.x(), -0.10 - 1e-6);
+  EXPECT_LE(first.x(), 0.35 + 1e-6);
+  EXPECT_GE(first.y(), 0.10 - 1e-6);
+  EXPECT_LE(first.y(), 0.32 + 1e-6);
+  // Walking forward: the last step is ahead of the stance foot.
+  EXPECT_GT(p->steps().back().pose().position().x(), 0.05);
+}
+
+TEST_F(FootstepPlannerComponentTest, RequestBeforeAnyMapIsRejected) {
+  ExpectRejected(Request(1.0, 1), "no terrain map yet");
+}
+
+TEST_F(FootstepPlannerComponentTest, RequestWithNanStanceIsRejected) {
+  SendMap(FloorMap(1.0));
+  auto r = Request(1.0, 2);
+  r.stance().pose().position().x(kNaN);
+  ExpectRejected(r, "stance foot");
+  auto q = Request(1.0, 3);
+  q.stance().pose().orientation().w(0.5);  // not a unit quaternion
+  ExpectRejected(q, "stance foot");
+  auto s = Request(1.0, 4);
+  s.stance().side(2);
+  ExpectRejected(s, "bad side");
+  auto d = Request(1.0, 5);
+  d.stance().single_support_s(kNaN);
+  ExpectRejected(d, "stance foot");
+}
+
+TEST_F(FootstepPlannerComponentTest, RequestInWrongFrameIsRejected) {
+  SendMap(FloorMap(1.0));
+  auto r = Request(1.0, 3);
+  r.header().frame_id("world");
+  ExpectRejected(r, "frame 'world'");
+}
+
+TEST_F(FootstepPlannerComponentTest, NanCommandOrTooManyStepsIsRejected) {
+  SendMap(FloorMap(1.0));
+  auto r = Request(1.0, 4);
+  r.command().x(kNaN);
+  ExpectRejected(r, "velocity");
+  auto m = Request(1.0, 5);
+  m.max_steps(9);
+  ExpectRejected(m, "max_steps 9");
+}
+
+TEST_F(FootstepPlannerComponentTest, RequestWithoutVioPoseAtItsStampIsRejected) {
+  SendMap(FloorMap(1.0));
+  ExpectRejected(Request(5.0, 6), "no VIO pose");
+}
+
+TEST_F(FootstepPlannerComponentTest, MapWithLayersNotMatchingWidthTimesHeightIsRefused) {
+  auto m = FloorMap(1.0);
+  m.grid().surface_z().pop_back();
+  SendMap(m);
+  EXPECT_TRUE(log_->Contains("grid layers do not match width x height")) << log_->All();
+  ExpectRejected(Request(1.0, 8), "no terrain map yet");
+}
+
+TEST_F(FootstepPlannerComponentTest, MalformedMapReplacesTheGoodOneAndIsNeverPlannedOn) {
+  SendMap(FloorMap(1.0));
+  ASSERT_EQ(Ask(Request(1.0, 1))->status(), kOk);
+  auto m = FloorMap(1.0);
+  m.grid().width(m.grid().width() + 1);  // layers no longer width x height
+  SendMap(m);
+  ExpectRejected(Request(1.0, 2), "no terrain map yet");
+  auto bad_plane = FloorMap(1.0);
+  bad_plane.regions()[0].plane()[2] = kNaN;
+  SendMap(bad_plane);
+  EXPECT_TRUE(log_->Contains("bad plane")) << log_->All();
+  ExpectRejected(Request(1.0, 3), "no terrain map yet");
+  auto bad_res = FloorMap(1.0);
+  bad_res.grid().resolution(0.0);
+  SendMap(bad_res);
+  EXPECT_TRUE(log_->Contains("non-positive resolution")) << log_->All();
+  ExpectRejected(Request(1.0, 4), "no terrain map yet");
+}
+
+TEST_F(FootstepPlannerComponentTest, MapInWrongFrameOrWithBadPoseIsRefusedAndNotPlannedOn) {
+  SendMap(FloorMap(1.0));
+  ASSERT_EQ(Ask(Request(1.0, 1))->status(), kOk);
+  auto m = FloorMap(1.0);
+  m.header().frame_id("world");
+  SendMap(m);
+  EXPECT_TRUE(log_->Contains("TerrainMap in frame 'world' refused")) << log_->All();
+  ExpectRejected(Request(1.0, 2), "no terrain map yet");
+
+  SendMap(FloorMap(1.0));
+  ASSERT_EQ(Ask(Request(1.0, 3))->status(), kOk);
+  auto p = FloorMap(1.0);
+  p.base_pose().position().z(kNaN);
+  SendMap(p);
+  EXPECT_TRUE(log_->Contains("invalid base pose refused")) << log_->All();
+  ExpectRejected(Request(1.0, 4), "no terrain map yet");
+}
+
+TEST_F(FootstepPlannerComponentTest, EmptyMapGivesRejectedWithReason) {
+  SendMap(FloorMap(1.0));
+  footfall::msg::TerrainMap empty;
+  mapping::TerrainMap e;
+  e.geometry.stamp_s = 1.0;
+  e.status = mapping::MapStatus::kNoValidDepth;
+  e.empty_reason = "every pixel NaN";
+  mapping::MapToMsg(e, Eigen::Isometry3d::Identity(), &empty);
+  SendMap(empty);
+  ExpectRejected(Request(1.0, 9), "empty");
+}
+
+TEST_F(FootstepPlannerComponentTest, MapTooOldForTheRequestGivesRejectedWithReason) {
+  SendMap(FloorMap(0.2));  // 0.8 s before the request; max_map_age_s is 0.5
+  const auto* p = Ask(Request(1.0, 10));
+  ASSERT_NE(p, nullptr);
+  EXPECT_NE(p->status(), kOk);
+  EXPECT_FALSE(p->reason().empty());
+  EXPECT_TRUE(p->steps().empty());
+}
+
+}  // namespace
+}  // namespace footfall::components_test

@@ -1,0 +1,268 @@
+// terrain_mapper adapter: a depth frame it cannot use gives an empty TerrainMap that says
+// why (or, without a VIO pose, is dropped and logged), never the previous map again; a
+// good frame gives a map in the levelled base frame even when the pelvis is tilted.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "component_harness.hpp"
+#include "footfall/msg_conversion/geometry.hpp"
+
+namespace footfall::components_test {
+namespace {
+
+namespace mc = footfall::msg_conversion;
+
+constexpr int kW = 160, kH = 160;
+constexpr double kF = 80.0;  // 90 deg field of view
+
+sensor_msgs::msg::CameraInfo Info(int w = kW, int h = kH) {
+  sensor_msgs::msg::CameraInfo i;
+  i.header().frame_id("camera_depth_optical");
+  i.width(static_cast<std::uint32_t>(w));
+  i.height(static_cast<std::uint32_t>(h));
+  i.k({kF, 0, 0.5 * w, 0, kF, 0.5 * h, 0, 0, 1});
+  return i;
+}
+
+sensor_msgs::msg::Image Depth32(double stamp, float depth_m, int w = kW, int h = kH) {
+  sensor_msgs::msg::Image img;
+  img.header().stamp(mc::ToTimeMsg(stamp));
+  img.header().frame_id("camera_depth_optical");
+  img.width(static_cast<std::uint32_t>(w));
+  img.height(static_cast<std::uint32_t>(h));
+  img.encoding("32FC1");
+  img.is_bigendian(0);
+  img.step(static_cast<std::uint32_t>(w * 4));
+  std::vector<float> d(static_cast<std::size_t>(w) * h, depth_m);
+  img.data().resize(d.size() * 4);
+  std::memcpy(img.data().data(), d.data(), d.size() * 4);
+  return img;
+}
+
+// The optical frame looking straight down (z down, x to the robot's right, y backwards).
+Eigen::Matrix3d LookingDown() {
+  Eigen::Matrix3d r;
+  r.col(0) = Eigen::Vector3d(0, -1, 0);
+  r.col(1) = Eigen::Vector3d(-1, 0, 0);
+  r.col(2) = Eigen::Vector3d(0, 0, -1);
+  return r;
+}
+
+geometry_msgs::msg::PoseStamped PoseAt(double stamp, const Eigen::Isometry3d& T) {
+  geometry_msgs::msg::PoseStamped p;
+  p.header().stamp(mc::ToTimeMsg(stamp));
+  p.header().frame_id("vio_odom");
+  p.pose(mc::ToPoseMsg(T));
+  return p;
+}
+
+class TerrainMapperComponentTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    mapper_ = &g_.Add("footfall::mapping::TerrainMapperComponent", "terrain_mapper", {{"publish_points", false}});
+    log_ = std::make_unique<LogCapture>(mapper_->logger());
+    info_pub_ = &g_.Pub<sensor_msgs::msg::CameraInfo>("/camera/depth/camera_info", QosProfile::Latched());
+    image_pub_ = &g_.Pub<sensor_msgs::msg::Image>("/camera/depth/image_raw", QosProfile::BestEffort(2));
+    pelvis_pub_ = &g_.Pub<geometry_msgs::msg::PoseStamped>("/vio/pose", QosProfile::BestEffort(10));
+    camera_pub_ = &g_.Pub<geometry_msgs::msg::PoseStamped>("/vio/camera_pose", QosProfile::BestEffort(10));
+    maps_ = &g_.Capture<footfall::msg::TerrainMap>("/terrain/map", QosProfile::Reliable(8));
+    g_.Start();
+  }
+
+  // Pelvis 0.8 m up, pitched by `pitch` rad; the camera 1 m up at x = 0.5 looking down.
+  void PublishPoses(double stamp, double pitch = 0.0) {
+    Eigen::Isometry3d pelvis = Eigen::Isometry3d::Identity();
+    pelvis.translation() = Eigen::Vector3d(0, 0, 0.8);
+    pelvis.linear() = Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    Eigen::Isometry3d camera = Eigen::Isometry3d::Identity();
+    camera.translation() = Eigen::Vector3d(0.5, 0, 1.0);
+    camera.linear() = LookingDown();
+    for (double t : {stamp - 0.005, stamp + 0.005}) {
+      g_.Publish(*pelvis_pub_, PoseAt(t, pelvis));
+      g_.Publish(*camera_pub_, PoseAt(t, camera));
+    }
+    g_.Spin();
+  }
+
+  void PublishInfo() {
+    g_.Publish(*info_pub_, Info());
+    g_.Spin();
+  }
+
+  // One frame in; the one map it produced out (fails the test if not exactly one).
+  const footfall::msg::TerrainMap* Frame(const sensor_msgs::msg::Image& img) {
+    maps_->clear();
+    g_.Publish(*image_pub_, img);
+    g_.Spin();
+    EXPECT_EQ(maps_->size(), 1u) << log_->All();
+    return maps_->empty() ? nullptr : &maps_->back();
+  }
+
+  void ExpectEmptyWithReason(const footfall::msg::TerrainMap* m, const std::string& reason_part) {
+    ASSERT_NE(m, nullptr);
+    EXPECT_TRUE(m->empty());
+    EXPECT_NE(m->empty_reason().find(reason_part), std::string::npos) << "reason: " << m->empty_reason();
+    EXPECT_TRUE(m->regions().empty());
+    EXPECT_EQ(m->grid().width() * m->grid().height(), 0u);
+  }
+
+  Graph g_;
+  runtime::Component* mapper_ = nullptr;
+  std::unique_ptr<LogCapture> log_;
+  runtime::Publisher<sensor_msgs::msg::CameraInfo>* info_pub_ = nullptr;
+  runtime::Publisher<sensor_msgs::msg::Image>* image_pub_ = nullptr;
+  runtime::Publisher<geometry_msgs::msg::PoseStamped>*pelvis_pub_ = nullptr, *camera_pub_ = nullptr;
+  Inbox<footfall::msg::TerrainMap>* maps_ = nullptr;
+};
+
+TEST_F(TerrainMapperComponentTest, GoodFrameGivesTheFloorInTheLevelledBaseFrame) {
+  PublishInfo();
+  PublishPoses(1.0);
+  const auto* m = Frame(Depth32(1.0, 1.0f));
+  ASSERT_NE(m, nullptr);
+  ASSERT_FALSE(m->empty()) << m->empty_reason();
+  EXPECT_EQ(m->header().frame_id(), "base_level");
+  ASSERT_FALSE(m->regions().empty());
+  const auto& plane = m->regions()[0].plane();
+  EXPECT_GT(plane[2], 0.999);
+  // The floor (world z = 0) is 0.8 m below the pelvis, the levelled frame's origin.
+  EXPECT_NEAR(-plane[3] / plane[2], -0.8, 0.02);
+}
+
+// The mapper core wants the optical frame in the LEVELLED base frame: a pitched pelvis must
+// not tilt the map (walking pitches it by a few degrees every step).
+TEST_F(TerrainMapperComponentTest, PitchedPelvisDoesNotTiltTheMap) {
+  PublishInfo();
+  PublishPoses(1.0, 0.15);  // 8.6 deg
+  const auto* m = Frame(Depth32(1.0, 1.0f));
+  ASSERT_NE(m, nullptr);
+  ASSERT_FALSE(m->empty()) << m->empty_reason();
+  ASSERT_FALSE(m->regions().empty());
+  const auto& r = m->regions()[0];
+  EXPECT_GT(r.plane()[2], 0.999) << "plane normal " << r.plane()[0] << " " << r.plane()[1] << " " << r.plane()[2];
+  EXPECT_NEAR(-(r.plane()[0] * 1.0 + r.plane()[3]) / r.plane()[2], -0.8, 0.02) << "floor height at x = 1 m";
+}
+
+TEST_F(TerrainMapperComponentTest, WrongEncodingGivesEmptyMapWithReason) {
+  PublishInfo();
+  PublishPoses(1.0);
+  auto img = Depth32(1.0, 1.0f);
+  img.encoding("rgb8");
+  ExpectEmptyWithReason(Frame(img), "encoding 'rgb8'");
+  EXPECT_TRUE(log_->Contains("encoding 'rgb8'")) << log_->All();
+}
+
+TEST_F(TerrainMapperComponentTest, SizeDisagreeingWithCameraInfoGivesEmptyMapWithReason) {
+  PublishInfo();
+  PublishPoses(1.0);
+  ExpectEmptyWithReason(Frame(Depth32(1.0, 1.0f, kW / 2, kH)), "CameraInfo says 160 x 160");
+}
+
+TEST_F(TerrainMapperComponentTest, WrongStepOrDataSizeGivesEmptyMapWithReason) {
+  PublishInfo();
+  PublishPoses(1.0);
+  auto img = Depth32(1.0, 1.0f);
+  img.data().resize(img.data().size() - 4);  // one pixel short
+  ExpectEmptyWithReason(Frame(img), "wrong step or size");
+  auto img16 = Depth32(1.0, 1.0f);
+  img16.encoding("16UC1");  // 32-bit data labelled 16-bit: twice the bytes expected
+  ExpectEmptyWithReason(Frame(img16), "16UC1 image with a wrong step or size");
+}
+
+TEST_F(TerrainMapperComponentTest, BigEndianImageGivesEmptyMapWithReason) {
+  PublishInfo();
+  PublishPoses(1.0);
+  auto img = Depth32(1.0, 1.0f);
+  img.is_bigendian(1);
+  ExpectEmptyWithReason(Frame(img), "big-endian");
+}
+
+TEST_F(TerrainMapperComponentTest, AllNanFrameGivesEmptyMapWithReason) {
+  PublishInfo();
+  PublishPoses(1.0);
+  const auto* m = Frame(Depth32(1.0, std::numeric_limits<float>::quiet_NaN()));
+  ASSERT_NE(m, nullptr);
+  EXPECT_TRUE(m->empty());
+  EXPECT_FALSE(m->empty_reason().empty());
+  EXPECT_TRUE(m->regions().empty());
+}
+
+TEST_F(TerrainMapperComponentTest, BadFrameAfterGoodOneNeverRepeatsTheOldMap) {
+  PublishInfo();
+  PublishPoses(1.0);
+  const auto* good = Frame(Depth32(1.0, 1.0f));
+  ASSERT_NE(good, nullptr);
+  ASSERT_FALSE(good->empty());
+  PublishPoses(1.1);
+  const auto* m = Frame(Depth32(1.1, std::numeric_limits<float>::quiet_NaN()));
+  ASSERT_NE(m, nullptr);
+  EXPECT_TRUE(m->empty());
+  EXPECT_TRUE(m->regions().empty());
+  EXPECT_EQ(m->grid().region().size(), 0u) << "the good frame's grid was sent again";
+  EXPECT_NEAR(mc::FromTimeMsg(m->header().stamp()), 1.1, 1e-9);
+}
+
+TEST_F(TerrainMapperComponentTest, FrameWithoutVioPoseIsDroppedAndLogged) {
+  PublishInfo();
+  maps_->clear();
+  g_.Publish(*image_pub_, Depth32(1.0, 1.0f));
+  g_.Spin();
+  EXPECT_TRUE(maps_->empty()) << "a map without a pose to place it";
+  EXPECT_TRUE(log_->Contains("no VIO pose")) << log_->All();
+
+  // Poses that are too far from the frame's stamp are no better.
+  PublishPoses(2.0);
+  g_.Publish(*image_pub_, Depth32(1.0, 1.0f));
+  g_.Spin();
+  EXPECT_TRUE(maps_->empty());
+}
+
+TEST_F(TerrainMapperComponentTest, InvalidVioPoseIsRefusedAndLogged) {
+  PublishInfo();
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  auto p = PoseAt(0.995, T);
+  p.pose().position().x(std::numeric_limits<double>::quiet_NaN());
+  g_.Publish(*pelvis_pub_, p);
+  auto q = PoseAt(1.005, T);
+  q.pose().orientation().w(2.0);  // not a unit quaternion
+  g_.Publish(*pelvis_pub_, q);
+  g_.Spin();
+  EXPECT_TRUE(log_->Contains("VIO pose with NaN or a non-unit quaternion refused")) << log_->All();
+  // Only the camera pose arrives valid: the frame has no pelvis pose and is dropped.
+  Eigen::Isometry3d camera = Eigen::Isometry3d::Identity();
+  camera.linear() = LookingDown();
+  g_.Publish(*camera_pub_, PoseAt(0.995, camera));
+  g_.Publish(*camera_pub_, PoseAt(1.005, camera));
+  maps_->clear();
+  g_.Publish(*image_pub_, Depth32(1.0, 1.0f));
+  g_.Spin();
+  EXPECT_TRUE(maps_->empty());
+}
+
+TEST_F(TerrainMapperComponentTest, FrameBeforeCameraInfoIsDroppedAndLogged) {
+  PublishPoses(1.0);
+  maps_->clear();
+  g_.Publish(*image_pub_, Depth32(1.0, 1.0f));
+  g_.Spin();
+  EXPECT_TRUE(maps_->empty());
+  EXPECT_TRUE(log_->Contains("before CameraInfo")) << log_->All();
+}
+
+TEST_F(TerrainMapperComponentTest, BadCameraInfoIsRefusedAndLogged) {
+  auto info = Info();
+  info.k()[0] = 0.0;
+  g_.Publish(*info_pub_, info);
+  g_.Spin();
+  EXPECT_TRUE(log_->Contains("refused")) << log_->All();
+  PublishPoses(1.0);
+  maps_->clear();
+  g_.Publish(*image_pub_, Depth32(1.0, 1.0f));
+  g_.Spin();
+  EXPECT_TRUE(maps_->empty()) << "a frame mapped with fx = 0";
+}
+
+}  // namespace
+}  // namespace footfall::components_test

@@ -1,0 +1,237 @@
+// walking_controller adapter, on the simulated robot (flat floor, lock step): a plan it
+// cannot use is refused and said so, the controller keeps standing and keeps commanding
+// positions; a RobotState with NaN is answered with JointCommand mode 0 (hold), finite.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "component_harness.hpp"
+#include "footfall/msg_conversion/geometry.hpp"
+#include "robot_component.hpp"
+
+namespace footfall::components_test {
+namespace {
+
+namespace mc = footfall::msg_conversion;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+bool AllFinite(const footfall::msg::JointCommand& c) {
+  for (std::size_t i = 0; i < c.position().size(); ++i)
+    if (!std::isfinite(c.position()[i]) || !std::isfinite(c.velocity()[i]) || !std::isfinite(c.torque()[i])) return false;
+  return true;
+}
+
+footfall::msg::Footstep Step(std::uint8_t side, double x, double y) {
+  footfall::msg::Footstep s;
+  s.side(side);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(x, y, 0.0);
+  s.pose(mc::ToPoseMsg(T));
+  s.single_support_s(0.5);
+  s.double_support_s(0.2);
+  s.swing_height(0.05);
+  s.region_id(-1);
+  return s;
+}
+
+class WalkingControllerComponentTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    robot_ = dynamic_cast<sim::RobotComponent*>(&g_.Add("footfall::sim::RobotComponent", "robot"));
+    ASSERT_NE(robot_, nullptr);
+    // Asks for steps from 0.3 s on (walk_speed), so plans can answer a real request.
+    controller_ = &g_.Add("footfall::control::WalkingControllerComponent", "walking_controller",
+                          {{"walk_speed", 0.3}, {"start_after_s", 0.3}, {"planner_timeout_s", 0.0}});
+    log_ = std::make_unique<LogCapture>(controller_->logger());
+    plan_pub_ = &g_.Pub<footfall::msg::FootstepPlan>("/planning/footsteps", QosProfile::Reliable(4));
+    state_pub_ = &g_.Pub<footfall::msg::RobotState>("/robot/state", QosProfile::BestEffort(1));
+    commands_ = &g_.Capture<footfall::msg::JointCommand>("/robot/command", QosProfile::BestEffort(64));
+    states_ = &g_.Capture<footfall::msg::RobotState>("/robot/state", QosProfile::BestEffort(64));
+    status_ = &g_.Capture<footfall::msg::ControllerStatus>("/controller/status", QosProfile::Reliable(64));
+    requests_ = &g_.Capture<footfall::msg::FootstepRequest>("/planning/request", QosProfile::Reliable(64));
+    g_.Start();
+  }
+
+  // `n` control periods of lock step; every command is checked: finite, answering the tick.
+  void Run(int n) {
+    for (int i = 0; i < n; ++i) {
+      robot_->StepOnce();
+      g_.Spin();
+      ASSERT_FALSE(commands_->empty());
+      const auto& c = commands_->back();
+      EXPECT_TRUE(AllFinite(c)) << "tick " << c.tick();
+      EXPECT_EQ(c.tick(), robot_->robot().tick());
+      modes_.push_back(c.mode());
+      commands_->clear();
+    }
+  }
+
+  const footfall::msg::FootstepRequest& WaitForRequest() {
+    for (int i = 0; i < 500 && requests_->empty(); ++i) Run(1);
+    EXPECT_FALSE(requests_->empty()) << "the controller never asked for steps";
+    return requests_->back();
+  }
+
+  footfall::msg::FootstepPlan PlanFor(const footfall::msg::FootstepRequest& r) {
+    footfall::msg::FootstepPlan p;
+    p.header().stamp(r.header().stamp());
+    p.header().frame_id("stance_foot");
+    p.request_seq(r.seq());
+    p.status(0);
+    const std::uint8_t swing = r.stance().side() == 0 ? 1 : 0;
+    const double w = swing == 0 ? 0.2 : -0.2;  // the swing foot lands beside the stance foot
+    p.steps().push_back(Step(swing, 0.05, w));
+    p.steps().push_back(Step(r.stance().side(), 0.10, 0.0));
+    return p;
+  }
+
+  void SendPlan(const footfall::msg::FootstepPlan& p) {
+    g_.Publish(*plan_pub_, p);
+    g_.Spin();
+    Run(10);  // the mailbox is read by the next ticks
+  }
+
+  void ExpectStillStanding() {
+    ASSERT_FALSE(status_->empty());
+    EXPECT_EQ(status_->back().state_name(), "standing");
+    EXPECT_EQ(status_->back().plans_accepted(), 0u);
+    for (std::size_t i = 0; i < modes_.size(); ++i) ASSERT_EQ(modes_[i], 1) << "command " << i << " changed mode";
+  }
+
+  Graph g_;
+  sim::RobotComponent* robot_ = nullptr;
+  runtime::Component* controller_ = nullptr;
+  std::unique_ptr<LogCapture> log_;
+  runtime::Publisher<footfall::msg::FootstepPlan>* plan_pub_ = nullptr;
+  runtime::Publisher<footfall::msg::RobotState>* state_pub_ = nullptr;
+  Inbox<footfall::msg::JointCommand>* commands_ = nullptr;
+  Inbox<footfall::msg::RobotState>* states_ = nullptr;
+  Inbox<footfall::msg::ControllerStatus>* status_ = nullptr;
+  Inbox<footfall::msg::FootstepRequest>* requests_ = nullptr;
+  std::vector<int> modes_;
+};
+
+TEST_F(WalkingControllerComponentTest, StandsAndCommandsPositionsOnGoodStates) {
+  Run(100);
+  ExpectStillStanding();
+  EXPECT_EQ(robot_->commands_rejected(), 0u);
+  EXPECT_EQ(robot_->commands_stale(), 0u);
+  EXPECT_EQ(robot_->commands_applied(), 100u);
+}
+
+// The positive control: a well-formed plan for the controller's own request is taken.
+TEST_F(WalkingControllerComponentTest, GoodPlanForItsRequestIsAccepted) {
+  const auto r = WaitForRequest();
+  SendPlan(PlanFor(r));
+  ASSERT_FALSE(status_->empty());
+  Run(50);
+  EXPECT_EQ(status_->back().plans_accepted(), 1u) << log_->All();
+  EXPECT_EQ(status_->back().state_name(), "walking");
+}
+
+TEST_F(WalkingControllerComponentTest, PlanWithNanStepIsRefused) {
+  const auto r = WaitForRequest();
+  auto p = PlanFor(r);
+  p.steps()[1].pose().position().y(kNaN);
+  SendPlan(p);
+  EXPECT_TRUE(log_->Contains("step 1 has NaN")) << log_->All();
+  auto q = PlanFor(r);
+  q.steps()[0].pose().orientation().x(0.9);  // not a unit quaternion
+  SendPlan(q);
+  EXPECT_TRUE(log_->Contains("step 0 has NaN")) << log_->All();
+  auto s = PlanFor(r);
+  s.steps()[0].side(5);
+  SendPlan(s);
+  ExpectStillStanding();
+}
+
+TEST_F(WalkingControllerComponentTest, PlanWithNanTimingIsRefused) {
+  const auto r = WaitForRequest();
+  for (int field = 0; field < 3; ++field) {
+    auto p = PlanFor(r);
+    auto& s = p.steps()[0];
+    if (field == 0) s.single_support_s(kNaN);
+    if (field == 1) s.double_support_s(kNaN);
+    if (field == 2) s.swing_height(kNaN);
+    SendPlan(p);
+  }
+  ExpectStillStanding();
+  EXPECT_FALSE(log_->Contains("unknown request_seq")) << log_->All();
+}
+
+TEST_F(WalkingControllerComponentTest, PlanInWrongFrameIsRefused) {
+  const auto r = WaitForRequest();
+  auto p = PlanFor(r);
+  p.header().frame_id("world");
+  SendPlan(p);
+  EXPECT_TRUE(log_->Contains("frame 'world'")) << log_->All();
+  ExpectStillStanding();
+}
+
+TEST_F(WalkingControllerComponentTest, EmptyOrRejectedPlanIsNotWalked) {
+  const auto r = WaitForRequest();
+  auto empty = PlanFor(r);
+  empty.steps().clear();  // "OK" with nothing in it
+  SendPlan(empty);
+  EXPECT_TRUE(log_->Contains("0 steps")) << log_->All();
+  auto rejected = PlanFor(r);
+  rejected.status(2);
+  rejected.reason("no terrain map yet");
+  SendPlan(rejected);
+  EXPECT_TRUE(log_->Contains("no terrain map yet")) << log_->All();
+  ExpectStillStanding();
+}
+
+TEST_F(WalkingControllerComponentTest, PlanForUnknownRequestIsRefusedByTheController) {
+  const auto r = WaitForRequest();
+  auto p = PlanFor(r);
+  p.request_seq(r.seq() + 100);
+  SendPlan(p);
+  EXPECT_TRUE(log_->Contains("unknown request_seq")) << log_->All();
+  ExpectStillStanding();
+}
+
+TEST_F(WalkingControllerComponentTest, NanRobotStateIsAnsweredWithHold) {
+  Run(50);
+  ASSERT_FALSE(states_->empty());
+  const std::uint64_t applied = robot_->commands_applied();
+  for (int field = 0; field < 4; ++field) {
+    footfall::msg::RobotState s = states_->back();
+    if (field == 0) s.joint_position()[3] = kNaN;
+    if (field == 1) s.joint_velocity()[7] = kNaN;
+    if (field == 2) s.imu_orientation().w(kNaN);
+    if (field == 3) s.left_ankle_wrench().force().z(kNaN);
+    commands_->clear();
+    g_.Publish(*state_pub_, s);
+    g_.Spin();
+    ASSERT_EQ(commands_->size(), 1u) << "field " << field;
+    const auto& c = commands_->back();
+    EXPECT_EQ(c.mode(), 0) << "field " << field << ": a NaN state must be answered with hold";
+    EXPECT_EQ(c.tick(), s.tick());
+    EXPECT_TRUE(AllFinite(c)) << "field " << field;
+  }
+  // The robot takes the hold commands (finite, mode 0), and good states bring mode 1 back.
+  EXPECT_EQ(robot_->commands_applied(), applied + 4);
+  EXPECT_EQ(robot_->commands_rejected(), 0u);
+  modes_.clear();
+  Run(5);
+  for (int m : modes_) EXPECT_EQ(m, 1);
+}
+
+TEST_F(WalkingControllerComponentTest, NanStateBeforeAnyGoodStateIsAnsweredWithHold) {
+  footfall::msg::RobotState s;
+  s.tick(1);
+  s.header().stamp(mc::ToTimeMsg(0.002));
+  s.header().frame_id("pelvis");
+  s.imu_orientation().w(1.0);
+  s.joint_position()[0] = kNaN;
+  g_.Publish(*state_pub_, s);
+  g_.Spin();
+  ASSERT_EQ(commands_->size(), 1u);
+  EXPECT_EQ(commands_->back().mode(), 0);
+  EXPECT_TRUE(AllFinite(commands_->back()));
+}
+
+}  // namespace
+}  // namespace footfall::components_test
