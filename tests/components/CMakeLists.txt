@@ -13,6 +13,8 @@ footfall_add_gtest(NAME test_components
     test_footstep_planner_component.cpp
     test_walking_controller_component.cpp
     test_robot_component.cpp
+    test_depth_camera_component.cpp
+    test_vio_component.cpp
   LIBS footfall_runtime footfall_sim_components footfall_sim footfall_map_conversion footfall_msg_conversion
   TIMEOUT 60
   LABELS components)

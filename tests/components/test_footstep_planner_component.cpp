@@ -222,6 +222,19 @@ TEST_F(FootstepPlannerComponentTest, MalformedMapReplacesTheGoodOneAndIsNeverPla
   ExpectRejected(Request(1.0, 4), "no terrain map yet");
 }
 
+TEST_F(FootstepPlannerComponentTest, MapWithNanInSteppableCellsIsRefused) {
+  for (int layer = 0; layer < 2; ++layer) {
+    SendMap(FloorMap(1.0));
+    ASSERT_EQ(Ask(Request(1.0, 20 + layer))->status(), kOk);
+    auto m = FloorMap(1.0);
+    auto& g = m.grid();
+    for (std::size_t k = 0; k < g.region().size(); ++k) (layer == 0 ? g.surface_z()[k] : g.edge_distance()[k]) = NAN;
+    SendMap(m);
+    EXPECT_TRUE(log_->Contains(layer == 0 ? "surface_z nan" : "edge_distance nan")) << log_->All();
+    ExpectRejected(Request(1.0, 30 + layer), "no terrain map yet");
+  }
+}
+
 TEST_F(FootstepPlannerComponentTest, MapInWrongFrameOrWithBadPoseIsRefusedAndNotPlannedOn) {
   SendMap(FloorMap(1.0));
   ASSERT_EQ(Ask(Request(1.0, 1))->status(), kOk);

@@ -171,6 +171,48 @@ TEST(MapConversionTest, MalformedMessagesAreNamed) {
   }
 }
 
+// A cell that says "steppable" must say where: a NaN height or a NaN or negative edge
+// distance there is garbage the planner would score a foothold on.
+TEST(MapConversionTest, SteppableCellWithoutHeightOrEdgeDistanceIsNamed) {
+  footfall::msg::TerrainMap good;
+  MapToMsg(TwoRegionMap(), BasePose(), &good);
+  terrain::SteppableGeometry out;
+  const std::size_t cell = 3 * 37 + 25;  // region 1
+  ASSERT_EQ(good.grid().region()[cell], 1);
+  {
+    auto m = good;
+    m.grid().surface_z()[cell] = kNaNf;
+    EXPECT_EQ(GeometryFromMsg(m, &out), "cell (25, 3) of region 1 has surface_z nan");
+  }
+  {
+    auto m = good;
+    m.grid().surface_z()[cell] = std::numeric_limits<float>::infinity();
+    EXPECT_NE(GeometryFromMsg(m, &out).find("surface_z inf"), std::string::npos);
+  }
+  {
+    auto m = good;
+    m.grid().edge_distance()[cell] = kNaNf;
+    EXPECT_EQ(GeometryFromMsg(m, &out), "cell (25, 3) of region 1 has edge_distance nan");
+  }
+  {
+    auto m = good;
+    m.grid().edge_distance()[cell] = -0.01f;
+    EXPECT_NE(GeometryFromMsg(m, &out).find("edge_distance -0.01"), std::string::npos);
+  }
+  {
+    auto m = good;
+    m.grid().region()[cell] = -7;  // only -1 means "not steppable"
+    EXPECT_NE(GeometryFromMsg(m, &out).find("region -7"), std::string::npos);
+  }
+  {
+    // NaN where nothing is steppable is the convention, not an error.
+    auto m = good;
+    ASSERT_EQ(m.grid().region()[0], terrain::TerrainGrid::kNoRegion);
+    m.grid().edge_distance()[0] = kNaNf;
+    EXPECT_EQ(GeometryFromMsg(m, &out), "");
+  }
+}
+
 TEST(MapConversionTest, PointsAreFloat32XyzInTheMapFrame) {
   TerrainMap m = TwoRegionMap();
   m.traversable_points.Reserve(3);

@@ -9,6 +9,7 @@
 
 #include "component_harness.hpp"
 #include "footfall/msg_conversion/geometry.hpp"
+#include "map_conversion.hpp"
 
 namespace footfall::components_test {
 namespace {
@@ -130,6 +131,11 @@ TEST_F(TerrainMapperComponentTest, GoodFrameGivesTheFloorInTheLevelledBaseFrame)
   EXPECT_GT(plane[2], 0.999);
   // The floor (world z = 0) is 0.8 m below the pelvis, the levelled frame's origin.
   EXPECT_NEAR(-plane[3] / plane[2], -0.8, 0.02);
+  // What the mapper sends, the planner's reader accepts.
+  terrain::SteppableGeometry g;
+  EXPECT_EQ(mapping::GeometryFromMsg(*m, &g), "");
+  EXPECT_FALSE(g.empty);
+  EXPECT_GT(g.grid.width * g.grid.height, 0);
 }
 
 // The mapper core wants the optical frame in the LEVELLED base frame: a pitched pelvis must

@@ -83,6 +83,18 @@ std::string GeometryFromMsg(const footfall::msg::TerrainMap& msg, terrain::Stepp
     return "grid has a non-positive resolution or a non-finite origin";
   if (grid.region().size() != n || grid.surface_z().size() != n || grid.edge_distance().size() != n)
     return "grid layers do not match width x height";
+  // A steppable cell must say where the surface is and how far its edge is: a NaN there
+  // would be scored as a foothold. (NaN where nothing is steppable is the convention.)
+  for (std::size_t k = 0; k < n; ++k) {
+    const int r = grid.region()[k];
+    if (r == terrain::TerrainGrid::kNoRegion) continue;
+    const float z = grid.surface_z()[k], e = grid.edge_distance()[k];
+    if (r >= 0 && std::isfinite(z) && e >= 0.0f) continue;
+    const std::string cell = "cell (" + std::to_string(k % grid.width()) + ", " + std::to_string(k / grid.width()) + ")";
+    if (r < 0) return cell + " has region " + std::to_string(r) + " (-1 or a region id expected)";
+    if (!std::isfinite(z)) return cell + " of region " + std::to_string(r) + " has surface_z " + std::to_string(z);
+    return cell + " of region " + std::to_string(r) + " has edge_distance " + std::to_string(e);
+  }
   out->grid.origin_x = grid.origin_x();
   out->grid.origin_y = grid.origin_y();
   out->grid.resolution = grid.resolution();

@@ -16,7 +16,8 @@ void MapToMsg(const TerrainMap& map, const Eigen::Isometry3d& base_pose, footfal
 void PointsToMsg(const TerrainMap& map, sensor_msgs::msg::PointCloud2* msg);
 
 /// The steppable geometry in a TerrainMap message; "" or why it is malformed (layer
-/// sizes that disagree with width x height, a non-positive resolution, NaN planes).
+/// sizes that disagree with width x height, a non-positive resolution, NaN planes, a
+/// steppable cell with a non-finite height or a NaN or negative edge distance).
 std::string GeometryFromMsg(const footfall::msg::TerrainMap& msg, terrain::SteppableGeometry* out);
 
 }  // namespace footfall::mapping
