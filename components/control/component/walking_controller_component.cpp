@@ -61,6 +61,7 @@ class WalkingControllerComponent : public runtime::Component {
                                     : Side::kRight;
     o.planner_timeout_s = declare_parameter<double>("planner_timeout_s", o.planner_timeout_s, {"stop after a request unanswered this long, s", 0.0, 60.0});
     walk_speed_ = declare_parameter<double>("walk_speed", 0.3, {"commanded forward speed, m/s", -0.5, 1.0});
+    hold_heading_ = declare_parameter<bool>("hold_heading", true);
     start_after_s_ = declare_parameter<double>("start_after_s", 1.5, {"stand this long before walking, s", 0.0, 60.0});
     stop_at_x_ = declare_parameter<double>("stop_after_distance_m", 0.0, {"stop walking after this distance, m (0 = never)", 0.0, 1000.0});
     const double status_rate = declare_parameter<double>("status_rate_hz", 50.0, {"ControllerStatus rate", 1.0, 500.0});
@@ -159,11 +160,25 @@ class WalkingControllerComponent : public runtime::Component {
     in.wrench[1] = ToWrench(s.right_ankle_wrench());
 
     ApplyMailbox(t);
+    const Eigen::Matrix3d R = in.imu_orientation.normalized().toRotationMatrix();
+    const double yaw = std::atan2(R(1, 0), R(0, 0));
+    current_yaw_ = yaw;
     if (!walking_started_ && t >= start_after_s_ && walk_speed_ != 0.0) {
-      controller_->SetWalkCommand(Eigen::Vector3d(walk_speed_, 0, 0));
+      command_ = Eigen::Vector3d(walk_speed_, 0, 0);
+      heading_ = yaw;
       walking_started_ = true;
+      commanding_ = true;
+    }
+    if (commanding_) {
+      // The command is in the heading the robot had when it started (the course's
+      // direction), rotated into the base frame: a base that has yawed is steered back
+      // instead of walking off along its new "forward".
+      const double d = hold_heading_ ? heading_ - yaw : 0.0;
+      controller_->SetWalkCommand(Eigen::Vector3d(std::cos(d) * command_.x() - std::sin(d) * command_.y(),
+                                                  std::sin(d) * command_.x() + std::cos(d) * command_.y(), command_.z()));
     }
     if (stop_at_x_ > 0 && !stopped_for_distance_ && controller_->signals().com.x() - start_x_ > stop_at_x_) {
+      commanding_ = false;
       controller_->SetWalkCommand(Eigen::Vector3d::Zero());
       controller_->RequestStop(t);
       stopped_for_distance_ = true;
@@ -206,10 +221,13 @@ class WalkingControllerComponent : public runtime::Component {
       walk_cmd = walk_command_;
     }
     if (walk) {
-      controller_->SetWalkCommand(walk_cmd);
+      if (!commanding_) heading_ = current_yaw_;
+      command_ = walk_cmd;
+      commanding_ = true;
       walking_started_ = true;
     }
     if (stop) {
+      commanding_ = false;
       controller_->SetWalkCommand(Eigen::Vector3d::Zero());
       controller_->RequestStop(t);
       walking_started_ = true;  // do not restart on the timer
@@ -265,6 +283,9 @@ class WalkingControllerComponent : public runtime::Component {
   double walk_speed_ = 0.3, start_after_s_ = 1.5, stop_at_x_ = 0.0, start_x_ = 0.0;
   double max_state_gap_s_ = 0.02, last_t_ = 0.0;
   bool has_last_t_ = false, walking_started_ = false, stopped_for_distance_ = false;
+  bool hold_heading_ = true, commanding_ = false;
+  double heading_ = 0.0, current_yaw_ = 0.0;  // rad, the held heading and the base's yaw now
+  Eigen::Vector3d command_ = Eigen::Vector3d::Zero();  // vx, vy, yaw rate in the held heading
   int status_every_ = 10;
   std::uint64_t ticks_ = 0, state_gaps_ = 0, plans_failed_ = 0;
   std::mutex mailbox_mutex_;
