@@ -219,6 +219,59 @@ TEST_F(WalkingControllerComponentTest, NanRobotStateIsAnsweredWithHold) {
   for (int m : modes_) EXPECT_EQ(m, 1);
 }
 
+// A bad state while walking is held for that tick and leaves nothing behind: the walk
+// command, the requests and the commands after it are finite.
+TEST_F(WalkingControllerComponentTest, NanImuWhileWalkingLeavesNoNanBehind) {
+  WaitForRequest();  // walking is commanded: standing, it asks for steps periodically
+  for (int field = 0; field < 2; ++field) {
+    footfall::msg::RobotState s = states_->back();
+    if (field == 0) s.imu_orientation().w(kNaN);
+    if (field == 1) {
+      s.imu_orientation().x(0.0);
+      s.imu_orientation().y(0.0);
+      s.imu_orientation().z(0.0);
+      s.imu_orientation().w(0.0);  // a zero quaternion: no orientation at all
+    }
+    commands_->clear();
+    g_.Publish(*state_pub_, s);
+    g_.Spin();
+    ASSERT_EQ(commands_->size(), 1u);
+    EXPECT_EQ(commands_->back().mode(), 0) << "field " << field;
+    EXPECT_TRUE(AllFinite(commands_->back()));
+    commands_->clear();
+  }
+  requests_->clear();
+  modes_.clear();
+  Run(400);  // 0.8 s: more steps are asked for
+  ASSERT_FALSE(requests_->empty()) << log_->All();
+  for (const auto& q : requests_->messages) {
+    EXPECT_TRUE(std::isfinite(q->command().x()) && std::isfinite(q->command().y()) && std::isfinite(q->command().z()))
+        << "request " << q->seq() << " carries a NaN walk command";
+    EXPECT_TRUE(mc::IsValid(q->stance().pose())) << "request " << q->seq();
+  }
+  for (int m : modes_) ASSERT_EQ(m, 1);
+  ASSERT_FALSE(status_->empty());
+  EXPECT_NE(status_->back().state_name(), "fault");
+}
+
+// The tick that starts walking (start_after_s = 0.3 s) is a bad one: whatever the
+// controller takes from it (heading, time) must not keep it from walking afterwards.
+TEST_F(WalkingControllerComponentTest, NanImuOnTheTickThatStartsWalkingIsHarmless) {
+  Run(149);  // t = 0.298 s
+  footfall::msg::RobotState s = states_->back();
+  s.tick(s.tick() + 1);
+  s.header().stamp(mc::ToTimeMsg(0.300));
+  s.imu_orientation().w(kNaN);
+  g_.Publish(*state_pub_, s);
+  g_.Spin();
+  commands_->clear();
+  Run(400);
+  ASSERT_FALSE(requests_->empty()) << "the controller never asked for steps\n" << log_->All();
+  for (const auto& q : requests_->messages)
+    EXPECT_TRUE(std::isfinite(q->command().x()) && std::isfinite(q->command().y()) && std::isfinite(q->command().z()))
+        << "request " << q->seq() << " carries a NaN walk command";
+}
+
 TEST_F(WalkingControllerComponentTest, NanStateBeforeAnyGoodStateIsAnsweredWithHold) {
   footfall::msg::RobotState s;
   s.tick(1);

@@ -160,9 +160,13 @@ class WalkingControllerComponent : public runtime::Component {
     in.wrench[1] = ToWrench(s.right_ankle_wrench());
 
     ApplyMailbox(t);
-    const Eigen::Matrix3d R = in.imu_orientation.normalized().toRotationMatrix();
-    const double yaw = std::atan2(R(1, 0), R(0, 0));
-    current_yaw_ = yaw;
+    // A NaN or zero IMU quaternion (Tick holds on it) must not become the held heading or
+    // the walk command: the last good yaw stands in for it.
+    if (in.imu_orientation.coeffs().allFinite() && in.imu_orientation.norm() > 0.5) {
+      const Eigen::Matrix3d R = in.imu_orientation.normalized().toRotationMatrix();
+      current_yaw_ = std::atan2(R(1, 0), R(0, 0));
+    }
+    const double yaw = current_yaw_;
     if (!walking_started_ && t >= start_after_s_ && walk_speed_ != 0.0) {
       command_ = Eigen::Vector3d(walk_speed_, 0, 0);
       heading_ = yaw;
