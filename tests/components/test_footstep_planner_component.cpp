@@ -79,6 +79,7 @@ class FootstepPlannerComponentTest : public ::testing::Test {
     vio_pub_ = &g_.Pub<geometry_msgs::msg::PoseStamped>("/vio/pose", QosProfile::BestEffort(10));
     request_pub_ = &g_.Pub<footfall::msg::FootstepRequest>("/planning/request", QosProfile::Reliable(4));
     plans_ = &g_.Capture<footfall::msg::FootstepPlan>("/planning/footsteps", QosProfile::Reliable(8));
+    all_plans_ = &g_.Capture<footfall::msg::FootstepPlan>("/planning/footsteps", QosProfile::Reliable(64));
     g_.Start();
     g_.AdvanceTo(1.0);
     Eigen::Isometry3d pelvis = Eigen::Isometry3d::Identity();
@@ -91,6 +92,21 @@ class FootstepPlannerComponentTest : public ::testing::Test {
       g_.Publish(*vio_pub_, p);
     }
     g_.Spin();
+  }
+
+  // Whatever a test did: an OK plan has steps and no reason, any other has a reason and
+  // no steps (never an empty OK, never steps to walk in a refusal).
+  void TearDown() override {
+    for (const auto& p : all_plans_->messages) {
+      if (p->status() == kOk) {
+        EXPECT_FALSE(p->steps().empty()) << "empty OK plan for request " << p->request_seq();
+        EXPECT_TRUE(p->reason().empty()) << p->reason();
+      } else {
+        EXPECT_FALSE(p->reason().empty()) << "status " << int(p->status()) << " without a reason, request " << p->request_seq();
+        EXPECT_TRUE(p->steps().empty()) << "a refused plan with steps, request " << p->request_seq();
+      }
+      EXPECT_EQ(p->header().frame_id(), "stance_foot");
+    }
   }
 
   void SendMap(const footfall::msg::TerrainMap& m) {
@@ -124,6 +140,7 @@ class FootstepPlannerComponentTest : public ::testing::Test {
   runtime::Publisher<geometry_msgs::msg::PoseStamped>* vio_pub_ = nullptr;
   runtime::Publisher<footfall::msg::FootstepRequest>* request_pub_ = nullptr;
   Inbox<footfall::msg::FootstepPlan>* plans_ = nullptr;
+  Inbox<footfall::msg::FootstepPlan>* all_plans_ = nullptr;
 };
 
 TEST_F(FootstepPlannerComponentTest, GoodMapAndRequestGiveOkPlanRelativeToStanceSole) {
@@ -151,6 +168,36 @@ TEST_F(FootstepPlannerComponentTest, GoodMapAndRequestGiveOkPlanRelativeToStance
   EXPECT_LE(first.y(), 0.32 + 1e-6);
   // Walking forward: the last step is ahead of the stance foot.
   EXPECT_GT(p->steps().back().pose().position().x(), 0.05);
+}
+
+// A new map on which the plan being walked is invalid: the planner pushes a revision
+// unasked, and when no plan is possible any more it says so with a reason.
+TEST_F(FootstepPlannerComponentTest, MapInvalidatingTheActivePlanPushesARevisionWithAReason) {
+  SendMap(FloorMap(1.0));
+  const auto* p = Ask(Request(1.0, 11));
+  ASSERT_NE(p, nullptr);
+  ASSERT_EQ(p->status(), kOk);
+  // Everything ahead of the stance foot is gone (a hole), the stance foot's cells remain.
+  auto m = FloorMap(1.0);
+  auto& g = m.grid();
+  for (std::uint32_t iy = 0; iy < g.height(); ++iy)
+    for (std::uint32_t ix = 0; ix < g.width(); ++ix) {
+      const double x = g.origin_x() + (ix + 0.5) * g.resolution();
+      if (x > 0.12) {
+        const std::size_t k = iy * g.width() + ix;
+        g.region()[k] = -1;
+        g.surface_z()[k] = NAN;
+        g.edge_distance()[k] = 0.0f;
+      }
+    }
+  plans_->clear();
+  SendMap(m);
+  ASSERT_EQ(plans_->size(), 1u) << "no revision for a plan that walks into a hole\n" << log_->All();
+  const auto& rev = plans_->back();
+  EXPECT_TRUE(rev.unsolicited());
+  EXPECT_EQ(rev.request_seq(), 11u);
+  EXPECT_EQ(rev.revision(), 1u);
+  for (const auto& s : rev.steps()) EXPECT_LT(s.pose().position().x(), 0.12 + 0.01) << "a revised step over the hole";
 }
 
 TEST_F(FootstepPlannerComponentTest, RequestBeforeAnyMapIsRejected) {

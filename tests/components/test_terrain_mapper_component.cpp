@@ -257,6 +257,45 @@ TEST_F(TerrainMapperComponentTest, FrameBeforeCameraInfoIsDroppedAndLogged) {
   EXPECT_TRUE(log_->Contains("before CameraInfo")) << log_->All();
 }
 
+// A header claiming an absurd image must not make the mapper allocate for it.
+TEST_F(TerrainMapperComponentTest, AbsurdOrNonFiniteCameraInfoIsRefused) {
+  for (int c = 0; c < 3; ++c) {
+    auto info = Info();
+    if (c == 0) info.width(100000);
+    if (c == 1) info.height(1u << 31);
+    if (c == 2) info.k()[2] = std::numeric_limits<double>::quiet_NaN();
+    g_.Publish(*info_pub_, info);
+    g_.Spin();
+  }
+  EXPECT_TRUE(log_->Contains("100000 x 160 refused")) << log_->All();
+  PublishPoses(1.0);
+  maps_->clear();
+  auto img = Depth32(1.0, 1.0f, 16, 16);
+  img.width(100000);
+  img.height(160);
+  g_.Publish(*image_pub_, img);
+  g_.Spin();
+  EXPECT_TRUE(maps_->empty());
+  EXPECT_TRUE(log_->Contains("before CameraInfo")) << log_->All();
+}
+
+TEST_F(TerrainMapperComponentTest, Good16UC1FrameIsMillimetres) {
+  PublishInfo();
+  PublishPoses(1.0);
+  auto img = Depth32(1.0, 1.0f);
+  img.encoding("16UC1");
+  img.step(kW * 2);
+  std::vector<std::uint16_t> mm(static_cast<std::size_t>(kW) * kH, 1000);
+  mm[5] = 0;  // no return
+  img.data().resize(mm.size() * 2);
+  std::memcpy(img.data().data(), mm.data(), mm.size() * 2);
+  const auto* m = Frame(img);
+  ASSERT_NE(m, nullptr);
+  ASSERT_FALSE(m->empty()) << m->empty_reason();
+  ASSERT_FALSE(m->regions().empty());
+  EXPECT_NEAR(-m->regions()[0].plane()[3] / m->regions()[0].plane()[2], -0.8, 0.02);
+}
+
 TEST_F(TerrainMapperComponentTest, BadCameraInfoIsRefusedAndLogged) {
   auto info = Info();
   info.k()[0] = 0.0;

@@ -272,6 +272,20 @@ TEST_F(WalkingControllerComponentTest, NanImuOnTheTickThatStartsWalkingIsHarmles
         << "request " << q->seq() << " carries a NaN walk command";
 }
 
+TEST_F(WalkingControllerComponentTest, WalkCommandWithNanIsRefused) {
+  auto& walk_pub = g_.Pub<footfall::msg::WalkCommand>("/controller/walk", QosProfile::Reliable(1));
+  footfall::msg::WalkCommand w;
+  w.velocity(mc::ToVector3Msg({kNaN, 0.0, 0.0}));
+  w.stop(false);
+  g_.Publish(walk_pub, w);
+  g_.Spin();
+  EXPECT_TRUE(log_->Contains("WalkCommand with NaN refused")) << log_->All();
+  requests_->clear();
+  Run(400);  // past start_after_s: the parameter's walk_speed still stands
+  ASSERT_FALSE(requests_->empty());
+  for (const auto& q : requests_->messages) EXPECT_TRUE(std::isfinite(q->command().x())) << "request " << q->seq();
+}
+
 TEST_F(WalkingControllerComponentTest, NanStateBeforeAnyGoodStateIsAnsweredWithHold) {
   footfall::msg::RobotState s;
   s.tick(1);

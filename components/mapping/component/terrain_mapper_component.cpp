@@ -4,6 +4,7 @@
 // tolerance are dropped and counted; bad frames give an empty map flagged as such.
 #include <fmt/format.h>
 
+#include <cmath>
 #include <type_traits>
 
 #include "footfall/mapping/pose_interpolation.hpp"
@@ -66,7 +67,9 @@ class TerrainMapperComponent : public runtime::Component {
  private:
   void OnInfo(const sensor_msgs::msg::CameraInfo& info) {
     const auto& k = info.k();
-    if (!(k[0] > 0) || !(k[4] > 0) || info.width() == 0 || info.height() == 0) {
+    // 16384 pixels a side is far beyond any depth camera; more is a corrupt header.
+    if (!(k[0] > 0) || !(k[4] > 0) || !std::isfinite(k[0]) || !std::isfinite(k[4]) || !std::isfinite(k[2]) ||
+        !std::isfinite(k[5]) || info.width() == 0 || info.height() == 0 || info.width() > 16384 || info.height() > 16384) {
       logger()->warn("CameraInfo with fx {}, fy {}, {} x {} refused", k[0], k[4], info.width(), info.height());
       return;
     }
@@ -140,12 +143,15 @@ class TerrainMapperComponent : public runtime::Component {
     if (static_cast<int>(img.width()) != intrinsics_.width || static_cast<int>(img.height()) != intrinsics_.height)
       return fmt::format("{} x {} image, CameraInfo says {} x {}", img.width(), img.height(), intrinsics_.width, intrinsics_.height);
     const std::size_t n = static_cast<std::size_t>(img.width()) * img.height();
-    depth_.resize(n);
+    // Sizes are checked before depth_ grows: a header claiming a huge image must not
+    // allocate (or throw bad_alloc in the callback) for data it does not carry.
     if (img.encoding() == "32FC1") {
       if (img.step() != img.width() * 4 || img.data().size() != n * 4) return "32FC1 image with a wrong step or size";
+      depth_.resize(n);
       std::memcpy(depth_.data(), img.data().data(), n * 4);
     } else if (img.encoding() == "16UC1") {
       if (img.step() != img.width() * 2 || img.data().size() != n * 2) return "16UC1 image with a wrong step or size";
+      depth_.resize(n);
       const auto* mm = reinterpret_cast<const std::uint16_t*>(img.data().data());
       for (std::size_t i = 0; i < n; ++i) depth_[i] = mm[i] == 0 ? NAN : static_cast<float>(mm[i]) * 1e-3f;
     } else {
