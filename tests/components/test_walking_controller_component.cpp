@@ -183,6 +183,18 @@ TEST_F(WalkingControllerComponentTest, EmptyOrRejectedPlanIsNotWalked) {
   ExpectStillStanding();
 }
 
+// Finite but absurd: a landing step 5 m away, or one 2 m up, is no step a biped can take.
+TEST_F(WalkingControllerComponentTest, UnreachableStepIsRefused) {
+  const auto r = WaitForRequest();
+  auto far = PlanFor(r);
+  far.steps()[0].pose().position().x(5.0);
+  SendPlan(far);
+  auto up = PlanFor(r);
+  up.steps()[0].pose().position().z(2.0);
+  SendPlan(up);
+  ExpectStillStanding();
+}
+
 TEST_F(WalkingControllerComponentTest, PlanForUnknownRequestIsRefusedByTheController) {
   const auto r = WaitForRequest();
   auto p = PlanFor(r);
