@@ -80,6 +80,8 @@ class FootstepPlannerComponent : public runtime::Component {
     double_support_s_ = declare_parameter<double>("double_support_s", 0.2, {"double support after each step, s", 0.05, 2.0});
     swing_height_ = declare_parameter<double>("swing_height", 0.05, {"clearance over the higher foothold, m", 0.0, 0.3});
     pose_tolerance_s_ = declare_parameter<double>("pose_tolerance_s", 0.05, {"VIO pose this close to a stamp, s", 1e-3, 1.0});
+    min_revision_lead_s_ = declare_parameter<double>(
+        "min_revision_lead_s", 0.15, {"no revision of the landing step this close to its touchdown, s (the controller refuses them)", 0.0, 2.0});
     replan_window_s_ = declare_parameter<double>("replan_window_s", 1.5, {"a plan is checked against new maps this long, s", 0.0, 10.0});
     planner_ = std::make_unique<FootstepPlanner>(o);  // validates the options
 
@@ -100,6 +102,7 @@ class FootstepPlannerComponent : public runtime::Component {
     bool valid = false;
     std::uint32_t seq = 0, revision = 0;
     double request_stamp = 0.0;
+    double touchdown_time = 0.0;  // when the landing step of the request touches down, s
     Footstep stance_world;  // in the VIO world, levelled
     std::array<Footstep, kMaxPlanSteps> steps_world{};
     int n = 0;
@@ -163,6 +166,7 @@ class FootstepPlannerComponent : public runtime::Component {
     active_.seq = r.seq();
     active_.revision = 0;
     active_.request_stamp = t_req;
+    active_.touchdown_time = t_req + (std::isfinite(r.time_to_touchdown_s()) ? r.time_to_touchdown_s() : 0.0);
     active_.stance_world = StepOf(world_T_map_ * stance_map, req.stance.side, req.stance);
     active_.n = result.num_steps;
     for (int i = 0; i < result.num_steps; ++i)
@@ -187,7 +191,16 @@ class FootstepPlannerComponent : public runtime::Component {
     for (int i = 0; i < active_.n; ++i)
       steps[i] = StepOf(map_T_world * PoseOf(active_.steps_world[i]), active_.steps_world[i].side, active_.steps_world[i]);
     const PlanCheck check = planner_->CheckPlan(stance, steps.data(), active_.n, map_);
+    if (logger()->should_log(spdlog::level::debug)) {
+      const auto at = map_.grid.At(steps[0].x, steps[0].y);
+      logger()->debug("map at {:.3f} s: plan {} rev {} {} (first invalid {}), landing ({:.3f}, {:.3f}): region {}, edge {:.3f} m",
+                      mc::FromTimeMsg(map_stamp_msg_), active_.seq, active_.revision, check.valid ? "valid" : "invalid",
+                      check.first_invalid, steps[0].x, steps[0].y, at.region, at.edge_distance);
+    }
     if (check.valid) return;
+    // Near touchdown the landing step slides under the robot, out of the camera's view, and
+    // would look invalid; the controller could not take a change that late anyway.
+    if (check.first_invalid == 0 && mc::FromTimeMsg(map_stamp_msg_) > active_.touchdown_time - min_revision_lead_s_) return;
     PlanRequest req;
     req.stance = stance;
     const Eigen::Vector3d v = map_T_world.linear() * Eigen::Vector3d(active_.command_vx, active_.command_vy, 0);
@@ -258,7 +271,7 @@ class FootstepPlannerComponent : public runtime::Component {
   mapping::PoseBuffer poses_;
   Active active_;
   double single_support_s_ = 0.5, double_support_s_ = 0.2, swing_height_ = 0.05;
-  double pose_tolerance_s_ = 0.05, replan_window_s_ = 1.5;
+  double pose_tolerance_s_ = 0.05, replan_window_s_ = 1.5, min_revision_lead_s_ = 0.15;
   std::uint64_t rejected_ = 0, revisions_ = 0;
   std::shared_ptr<runtime::Publisher<footfall::msg::FootstepPlan>> plan_pub_;
   std::shared_ptr<runtime::Subscription<footfall::msg::TerrainMap>> map_sub_;

@@ -125,7 +125,9 @@ void RobotComponent::StepOnce() {
   if (has_status_) {
     // Gait-triggered events need the swing fraction now, from the last status.
     GaitInfo g;
-    g.step = static_cast<int>(status_.step_index());
+    // Steps are counted from 1, the one in progress: a swing of step k happens after k - 1
+    // completed steps (the scenarios' `when: {step: k}` and the controller agree on this).
+    g.step = static_cast<int>(status_.step_index()) + 1;
     g.phase = status_.phase() == 1 ? GaitPhase::kSwing : GaitPhase::kDoubleSupport;
     const double elapsed = status_.phase_elapsed_s() + (robot_->time() - status_stamp_);
     g.fraction = status_.phase_duration_s() > 0 ? std::clamp(elapsed / status_.phase_duration_s(), 0.0, 1.0) : 0.0;
