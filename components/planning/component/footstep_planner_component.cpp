@@ -90,7 +90,11 @@ class FootstepPlannerComponent : public runtime::Component {
         "/terrain/map", QosProfile::Reliable(1), [this](const std::shared_ptr<const footfall::msg::TerrainMap>& m) { OnMap(*m); });
     vio_sub_ = create_subscription<geometry_msgs::msg::PoseStamped>(
         "/vio/pose", QosProfile::BestEffort(10), [this](const std::shared_ptr<const geometry_msgs::msg::PoseStamped>& p) {
-          if (mc::IsValid(p->pose())) poses_.Push({mc::FromTimeMsg(p->header().stamp()), mc::FromMsg(p->pose())});
+          if (!mc::IsValid(p->pose())) {
+            if (++bad_poses_ % 100 == 1) logger()->warn("VIO pose with NaN or a non-unit quaternion refused ({} so far)", bad_poses_);
+            return;
+          }
+          poses_.Push({mc::FromTimeMsg(p->header().stamp()), mc::FromMsg(p->pose())});
         });
     request_sub_ = create_subscription<footfall::msg::FootstepRequest>(
         "/planning/request", QosProfile::Reliable(4),
@@ -272,7 +276,7 @@ class FootstepPlannerComponent : public runtime::Component {
   Active active_;
   double single_support_s_ = 0.5, double_support_s_ = 0.2, swing_height_ = 0.05;
   double pose_tolerance_s_ = 0.05, replan_window_s_ = 1.5, min_revision_lead_s_ = 0.15;
-  std::uint64_t rejected_ = 0, revisions_ = 0;
+  std::uint64_t rejected_ = 0, revisions_ = 0, bad_poses_ = 0;
   std::shared_ptr<runtime::Publisher<footfall::msg::FootstepPlan>> plan_pub_;
   std::shared_ptr<runtime::Subscription<footfall::msg::TerrainMap>> map_sub_;
   std::shared_ptr<runtime::Subscription<geometry_msgs::msg::PoseStamped>> vio_sub_;

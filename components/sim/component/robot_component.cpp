@@ -116,6 +116,10 @@ void RobotComponent::OnCommand(const std::shared_ptr<const JointCommand>& cmd) {
 }
 
 void RobotComponent::OnStatus(const std::shared_ptr<const ControllerStatus>& s) {
+  if (!std::isfinite(s->phase_elapsed_s()) || !std::isfinite(s->phase_duration_s()) || s->phase() > 1) {
+    if (++bad_status_ % 50 == 1) logger()->warn("ControllerStatus with a NaN or unknown phase refused ({} so far)", bad_status_);
+    return;
+  }
   status_ = *s;
   status_stamp_ = mc::FromTimeMsg(s->header().stamp());
   has_status_ = true;

@@ -42,6 +42,7 @@ class RobotComponent : public runtime::Component {
   int world_every_ = 5;      // publish WorldState every N control periods
   int max_command_age_ = 5;  // ticks
   std::uint64_t rejected_ = 0, stale_ = 0, applied_ = 0;
+  std::uint64_t bad_status_ = 0;
   double status_stamp_ = 0.0;
   footfall::msg::ControllerStatus status_;
   bool has_status_ = false;
