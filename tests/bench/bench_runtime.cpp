@@ -53,6 +53,13 @@ FootstepPlan SamplePlan() {
   return p;
 }
 
+fr::ComponentOptions Named(fr::Context* ctx, const std::string& name) {
+  fr::ComponentOptions co;
+  co.context = ctx;
+  co.name = name;
+  return co;
+}
+
 // ---------------------------------------------------------------------------------
 // 1. In-process delivery.
 
@@ -61,10 +68,7 @@ std::vector<double> FootfallInline(int n) {
   o.dds.domain_id = kDomain;  // DDS on, as in a real graph: nothing remote listens
   o.executor_threads = 0;
   fr::Context ctx(o);
-  fr::ComponentOptions co;
-  co.context = &ctx;
-  co.name = "bench";
-  fr::Component c(co);
+  fr::Component c(Named(&ctx, "bench"));
   auto pub = c.create_publisher<RobotState>("/robot/state", fr::QosProfile::BestEffort(1), 8);
   double received_at = 0;
   auto sub = c.create_subscription<RobotState>(
@@ -87,10 +91,7 @@ std::vector<double> FootfallQueued(int n) {
   o.enable_dds = false;
   o.executor_threads = 1;
   fr::Context ctx(o);
-  fr::ComponentOptions co;
-  co.context = &ctx;
-  co.name = "bench";
-  fr::Component c(co);
+  fr::Component c(Named(&ctx, "bench"));
   auto pub = c.create_publisher<RobotState>("/robot/state", fr::QosProfile::BestEffort(1), 8);
   std::atomic<double> received_at{0};
   std::atomic<std::uint64_t> last{UINT64_MAX};
@@ -237,18 +238,21 @@ std::vector<double> PlainDdsIntraProcess(int n) {
 // request_seq is the sequence number.
 
 
-// The pong side through Footfall: an inline subscription republishes each ping.
-int PongFootfall(bool shm, bool udp) {
+// A Footfall process for the ping-pong: DDS on the bench domain with the given
+// transports, callbacks run inline (manual executor).
+fr::ContextOptions BenchContextOptions(bool shm, bool udp) {
   fr::ContextOptions o;
   o.dds.domain_id = kDomain;
   o.dds.shared_memory = shm;
   o.dds.udpv4 = udp;
   o.executor_threads = 0;
-  fr::Context ctx(o);
-  fr::ComponentOptions co;
-  co.context = &ctx;
-  co.name = "pong";
-  fr::Component c(co);
+  return o;
+}
+
+// The pong side through Footfall: an inline subscription republishes each ping.
+int PongFootfall(bool shm, bool udp) {
+  fr::Context ctx(BenchContextOptions(shm, udp));
+  fr::Component c(Named(&ctx, "pong"));
   auto pub = c.create_publisher<FootstepPlan>("/bench/pong", fr::QosProfile::Reliable(1));
   auto sub = c.create_subscription<FootstepPlan>(
       "/bench/ping", fr::QosProfile::Reliable(1), [&](const std::shared_ptr<const FootstepPlan>& m) { pub->Publish(m); },
@@ -281,16 +285,8 @@ void StopPong(pid_t pid) {
 
 PingPongResult PingFootfall(const char* self, bool shm, bool udp, int n) {
   const pid_t pong = StartPong(self, "footfall", shm ? "shm" : "udp");
-  fr::ContextOptions o;
-  o.dds.domain_id = kDomain;
-  o.dds.shared_memory = shm;
-  o.dds.udpv4 = udp;
-  o.executor_threads = 0;
-  fr::Context ctx(o);
-  fr::ComponentOptions co;
-  co.context = &ctx;
-  co.name = "ping";
-  fr::Component c(co);
+  fr::Context ctx(BenchContextOptions(shm, udp));
+  fr::Component c(Named(&ctx, "ping"));
   std::atomic<double> at{0};
   std::atomic<std::uint64_t> last{UINT64_MAX};
   auto pub = c.create_publisher<FootstepPlan>("/bench/ping", fr::QosProfile::Reliable(1));
