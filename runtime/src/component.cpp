@@ -74,11 +74,21 @@ std::unique_ptr<Timer> Component::create_wall_timer(double period_s, std::functi
 
 PeriodicLoop* Component::create_loop(const std::string& name, double period_s,
                                      PeriodicLoop::TickFn tick, RealtimeOptions options) {
+  return AddLoop(name, period_s, std::move(tick), options, &context_->clock());
+}
+
+PeriodicLoop* Component::create_wall_loop(const std::string& name, double period_s,
+                                          PeriodicLoop::TickFn tick, RealtimeOptions options) {
+  return AddLoop(name, period_s, std::move(tick), options, &context_->wall_clock());
+}
+
+PeriodicLoop* Component::AddLoop(const std::string& name, double period_s, PeriodicLoop::TickFn tick,
+                                 RealtimeOptions options, Clock* clock) {
   if (!(period_s > 0))
     throw std::invalid_argument(fmt::format("component '{}': loop '{}' period must be > 0 s, got {}",
                                             name_, name, period_s));
   loops_.push_back(std::make_unique<PeriodicLoop>(name_ + "." + name, SecondsToNs(period_s),
-                                                  std::move(tick), &context_->clock(), options));
+                                                  std::move(tick), clock, options));
   context_->RegisterLoop(loops_.back().get());
   return loops_.back().get();
 }

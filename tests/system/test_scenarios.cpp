@@ -3,7 +3,13 @@
 // controller -> MuJoCo biped, judged by the simulator's truth. Lock step: deterministic.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
+#include "footfall/runtime/container.hpp"
+#include "footfall/runtime/launch_config.hpp"
 #include "footfall/sim/scenario.hpp"
+#include "robot_component.hpp"
 #include "scenario_run.hpp"
 
 namespace fs = footfall::sim;
@@ -106,4 +112,21 @@ TEST(Scenarios, UnknownParameterOverrideNamesTheComponent) {
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("no component 'no_such_component'"), std::string::npos) << e.what();
   }
+}
+
+TEST(Scenarios, RealTimeGraphRunsTheRobotLoopAndThePipeline) {
+  // `footfall run launch_configs/default.yaml`: the robot's own wall-clock loop drives
+  // simulated time; the vision side runs on the executor's threads.
+  auto cfg = footfall::runtime::LoadLaunchConfig(FOOTFALL_SOURCE_DIR "/launch_configs/default.yaml");
+  cfg.dds_enabled = false;
+  footfall::runtime::Graph graph(cfg);
+  auto* robot = dynamic_cast<fs::RobotComponent*>(graph.Find("robot"));
+  ASSERT_NE(robot, nullptr);
+  graph.Start();
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  graph.Stop();
+  // Behaviour, not speed: the loop ran, time advanced, the robot was commanded.
+  EXPECT_GT(robot->robot().tick(), 50u);
+  EXPECT_GT(robot->commands_applied(), 50u);
+  EXPECT_EQ(robot->commands_rejected(), 0u);
 }

@@ -71,7 +71,8 @@ RobotComponent::RobotComponent(const runtime::ComponentOptions& options) : Compo
   status_sub_ = create_subscription<ControllerStatus>(
       "/controller/status", QosProfile::Reliable(1),
       [this](const std::shared_ptr<const ControllerStatus>& s) { OnStatus(s); }, {runtime::Delivery::kInline});
-  if (realtime_) create_loop("physics", kControlPeriod, [this](const runtime::TickInfo&) { StepOnce(); });
+  // In real time the robot drives simulated time, so its loop runs on the wall clock.
+  if (realtime_) create_wall_loop("physics", kControlPeriod, [this](const runtime::TickInfo&) { StepOnce(); });
   logger()->info("scenario '{}' ({}), {} terrain boxes, {}", scenario.name, scenario.source, scenario.terrain.size(),
                  realtime_ ? "real time" : "lock-step");
 }

@@ -104,6 +104,10 @@ class Component {
   /// component, started at OnStart(); its statistics are reported with the context's.
   PeriodicLoop* create_loop(const std::string& name, double period_s, PeriodicLoop::TickFn tick,
                             RealtimeOptions options = {});
+  /// A periodic loop on the wall clock whatever the component's clock: for the component
+  /// that drives simulated time (the simulator in real time).
+  PeriodicLoop* create_wall_loop(const std::string& name, double period_s, PeriodicLoop::TickFn tick,
+                                 RealtimeOptions options = {});
 
   /// Posts `task` to this component's strand (runs after its queued callbacks).
   void Post(std::function<void()> task) { strand_->Post(std::move(task)); }
@@ -112,6 +116,8 @@ class Component {
   std::shared_ptr<Strand> strand_;
 
  private:
+  PeriodicLoop* AddLoop(const std::string& name, double period_s, PeriodicLoop::TickFn tick,
+                        RealtimeOptions options, Clock* clock);
   QosProfile EffectiveQos(const std::string& resolved, const QosProfile& code_qos) const;
 
   Context* context_;
