@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <algorithm>
 #include <type_traits>
 
 #include "footfall/mapping/pose_interpolation.hpp"
@@ -55,13 +56,13 @@ class TerrainMapperComponent : public runtime::Component {
         [this](const std::shared_ptr<const sensor_msgs::msg::CameraInfo>& i) { OnInfo(*i); });
     pelvis_sub_ = create_subscription<geometry_msgs::msg::PoseStamped>(
         "/vio/pose", QosProfile::BestEffort(10),
-        [this](const std::shared_ptr<const geometry_msgs::msg::PoseStamped>& p) { Push(*p, &pelvis_poses_); });
+        [this](const std::shared_ptr<const geometry_msgs::msg::PoseStamped>& p) { Push(*p, &pelvis_poses_, &newest_pelvis_); });
     camera_sub_ = create_subscription<geometry_msgs::msg::PoseStamped>(
         "/vio/camera_pose", QosProfile::BestEffort(10),
-        [this](const std::shared_ptr<const geometry_msgs::msg::PoseStamped>& p) { Push(*p, &camera_poses_); });
+        [this](const std::shared_ptr<const geometry_msgs::msg::PoseStamped>& p) { Push(*p, &camera_poses_, &newest_camera_); });
     image_sub_ = create_subscription<sensor_msgs::msg::Image>(
         "/camera/depth/image_raw", QosProfile::BestEffort(2),
-        [this](const std::shared_ptr<const sensor_msgs::msg::Image>& img) { OnImage(*img); });
+        [this](const std::shared_ptr<const sensor_msgs::msg::Image>& img) { OnFrame(img); });
   }
 
  private:
@@ -82,12 +83,39 @@ class TerrainMapperComponent : public runtime::Component {
     has_info_ = true;
   }
 
-  void Push(const geometry_msgs::msg::PoseStamped& p, PoseBuffer* buffer) {
+  void Push(const geometry_msgs::msg::PoseStamped& p, PoseBuffer* buffer, double* newest) {
     if (!mc::IsValid(p.pose())) {
       if (++bad_poses_ % 100 == 1) logger()->warn("VIO pose with NaN or a non-unit quaternion refused ({} so far)", bad_poses_);
       return;
     }
-    buffer->Push({mc::FromTimeMsg(p.header().stamp()), mc::FromMsg(p.pose())});
+    const double t = mc::FromTimeMsg(p.header().stamp());
+    if (buffer->Push({t, mc::FromMsg(p.pose())})) *newest = std::max(*newest, t);
+    if (pending_ && PosesCover(mc::FromTimeMsg(pending_->header().stamp()))) {
+      auto frame = std::move(pending_);
+      pending_.reset();
+      OnImage(*frame);
+    }
+  }
+
+  // VIO poses at and after `stamp` have arrived, so the frame's pose is interpolated, not
+  // extrapolated from older samples.
+  bool PosesCover(double stamp) const { return newest_pelvis_ >= stamp && newest_camera_ >= stamp; }
+
+  // A frame waits (at most one, the newest) until the VIO has caught up with its stamp: the
+  // camera and the VIO are separate sensors, and their samples need not arrive in order.
+  void OnFrame(const std::shared_ptr<const sensor_msgs::msg::Image>& img) {
+    const double stamp = mc::FromTimeMsg(img->header().stamp());
+    if (!has_info_ || PosesCover(stamp) || pelvis_poses_.size() == 0) {
+      OnImage(*img);
+      return;
+    }
+    if (pending_) {
+      ++dropped_;
+      if (dropped_ % 30 == 1)
+        logger()->warn("frame at {:.3f} s replaced by a newer one before its VIO pose came: dropped ({} so far)",
+                       mc::FromTimeMsg(pending_->header().stamp()), dropped_);
+    }
+    pending_ = img;
   }
 
   void OnImage(const sensor_msgs::msg::Image& img) {
@@ -186,6 +214,8 @@ class TerrainMapperComponent : public runtime::Component {
   bool has_last_pose_ = false;
   std::vector<float> depth_;
   std::uint64_t dropped_ = 0, bad_poses_ = 0;
+  double newest_pelvis_ = -1e300, newest_camera_ = -1e300;  // newest VIO stamps, s
+  std::shared_ptr<const sensor_msgs::msg::Image> pending_;   // a frame waiting for its pose
   std::uint32_t bad_frames_ = 0;
   std::shared_ptr<runtime::Publisher<footfall::msg::TerrainMap>> map_pub_;
   std::shared_ptr<runtime::Publisher<sensor_msgs::msg::PointCloud2>> points_pub_;

@@ -94,11 +94,28 @@ class FootstepPlannerComponent : public runtime::Component {
             if (++bad_poses_ % 100 == 1) logger()->warn("VIO pose with NaN or a non-unit quaternion refused ({} so far)", bad_poses_);
             return;
           }
-          poses_.Push({mc::FromTimeMsg(p->header().stamp()), mc::FromMsg(p->pose())});
+          const double t = mc::FromTimeMsg(p->header().stamp());
+          if (poses_.Push({t, mc::FromMsg(p->pose())})) newest_pose_ = std::max(newest_pose_, t);
+          // A request that waited for the VIO to reach its stamp goes now.
+          if (pending_ && newest_pose_ >= mc::FromTimeMsg(pending_->header().stamp())) {
+            auto r = std::move(pending_);
+            pending_.reset();
+            OnRequest(*r);
+          }
         });
     request_sub_ = create_subscription<footfall::msg::FootstepRequest>(
         "/planning/request", QosProfile::Reliable(4),
-        [this](const std::shared_ptr<const footfall::msg::FootstepRequest>& r) { OnRequest(*r); });
+        [this](const std::shared_ptr<const footfall::msg::FootstepRequest>& r) {
+          // The stance foot is moved into the map by the VIO motion up to the request's
+          // stamp: interpolate it, never extrapolate from older samples. A request newer
+          // than the VIO waits (at most pose_tolerance_s, checked when it is answered).
+          if (poses_.size() > 0 && newest_pose_ < mc::FromTimeMsg(r->header().stamp())) {
+            if (pending_) OnRequest(*pending_);  // superseded: answer the older one as it is
+            pending_ = r;
+            return;
+          }
+          OnRequest(*r);
+        });
   }
 
  private:
@@ -277,6 +294,8 @@ class FootstepPlannerComponent : public runtime::Component {
   double single_support_s_ = 0.5, double_support_s_ = 0.2, swing_height_ = 0.05;
   double pose_tolerance_s_ = 0.05, replan_window_s_ = 1.5, min_revision_lead_s_ = 0.15;
   std::uint64_t rejected_ = 0, revisions_ = 0, bad_poses_ = 0;
+  double newest_pose_ = -1e300;  // newest VIO stamp, s
+  std::shared_ptr<const footfall::msg::FootstepRequest> pending_;  // waiting for the VIO
   std::shared_ptr<runtime::Publisher<footfall::msg::FootstepPlan>> plan_pub_;
   std::shared_ptr<runtime::Subscription<footfall::msg::TerrainMap>> map_sub_;
   std::shared_ptr<runtime::Subscription<geometry_msgs::msg::PoseStamped>> vio_sub_;
