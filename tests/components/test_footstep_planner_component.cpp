@@ -321,5 +321,25 @@ TEST_F(FootstepPlannerComponentTest, MapTooOldForTheRequestGivesRejectedWithReas
   EXPECT_TRUE(p->steps().empty());
 }
 
+
+TEST_F(FootstepPlannerComponentTest, RequestNewerThanTheVioWaitsForItsPoseThenIsAnswered) {
+  SendMap(FloorMap(1.0));
+  plans_->clear();
+  g_.Publish(*request_pub_, Request(1.02, 21));  // the newest VIO pose is at 1.01 s
+  g_.Spin();
+  EXPECT_TRUE(plans_->empty()) << "answered before the VIO reached the request's stamp";
+  geometry_msgs::msg::PoseStamped p;
+  p.header().stamp(mc::ToTimeMsg(1.03));
+  p.header().frame_id("vio_odom");
+  Eigen::Isometry3d pelvis = Eigen::Isometry3d::Identity();
+  pelvis.translation() = Eigen::Vector3d(0, 0, 0.8);
+  p.pose(mc::ToPoseMsg(pelvis));
+  g_.Publish(*vio_pub_, p);
+  g_.Spin();
+  ASSERT_EQ(plans_->size(), 1u) << log_->All();
+  EXPECT_EQ(plans_->back().status(), kOk) << plans_->back().reason();
+  EXPECT_EQ(plans_->back().request_seq(), 21u);
+}
+
 }  // namespace
 }  // namespace footfall::components_test

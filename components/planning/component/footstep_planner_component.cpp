@@ -109,7 +109,8 @@ class FootstepPlannerComponent : public runtime::Component {
           // The stance foot is moved into the map by the VIO motion up to the request's
           // stamp: interpolate it, never extrapolate from older samples. A request newer
           // than the VIO waits (at most pose_tolerance_s, checked when it is answered).
-          if (poses_.size() > 0 && newest_pose_ < mc::FromTimeMsg(r->header().stamp())) {
+          const double stamp = mc::FromTimeMsg(r->header().stamp());
+          if (poses_.size() > 0 && newest_pose_ < stamp && stamp - newest_pose_ <= pose_tolerance_s_) {
             if (pending_) OnRequest(*pending_);  // superseded: answer the older one as it is
             pending_ = r;
             return;
@@ -132,6 +133,13 @@ class FootstepPlannerComponent : public runtime::Component {
   };
 
   void OnMap(const footfall::msg::TerrainMap& m) {
+    // A request still waiting for a VIO pose that has not come in time is answered now
+    // (rejected for want of a pose), never left unanswered.
+    if (pending_ && now().seconds() - mc::FromTimeMsg(pending_->header().stamp()) > pose_tolerance_s_) {
+      auto r = std::move(pending_);
+      pending_.reset();
+      OnRequest(*r);
+    }
     if (m.header().frame_id() != "base_level") {
       logger()->warn("TerrainMap in frame '{}' refused (base_level expected)", m.header().frame_id());
       has_map_ = false;  // as for a malformed map: the newest map is unusable, so is the older one
