@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <mutex>
 
@@ -78,6 +80,10 @@ class WalkingControllerComponent : public runtime::Component {
     plan_sub_ = create_subscription<footfall::msg::FootstepPlan>(
         "/planning/footsteps", QosProfile::Reliable(4),
         [this](const std::shared_ptr<const footfall::msg::FootstepPlan>& p) { OnPlan(*p); });
+    // Loop health for ControllerStatus, gathered once a second off the control path: this
+    // tick's compute time, and the lateness and misses of the loop that drives it (the
+    // robot's, when it runs in this process).
+    health_timer_ = create_wall_timer(1.0, [this] { GatherLoopHealth(); });
     walk_sub_ = create_subscription<footfall::msg::WalkCommand>(
         "/controller/walk", QosProfile::Reliable(1),
         [this](const std::shared_ptr<const footfall::msg::WalkCommand>& w) { OnWalk(*w); });
@@ -187,7 +193,9 @@ class WalkingControllerComponent : public runtime::Component {
       controller_->RequestStop(t);
       stopped_for_distance_ = true;
     }
+    const auto tick_start = std::chrono::steady_clock::now();
     const JointTargets out = controller_->Tick(in, t);  // validates the input itself (kBadInput)
+    tick_time_.Record(std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - tick_start).count());
     if (ticks_ == 0) start_x_ = controller_->signals().com.x();
     ++ticks_;
 
@@ -279,11 +287,30 @@ class WalkingControllerComponent : public runtime::Component {
     st->plans_rejected(controller_->plans_rejected());
     st->last_rejection(controller_->last_rejection());
     st->ticks(ticks_);
-    st->deadline_misses(state_gaps_);  // on the inline path a late tick is a RobotState gap
+    // On the inline path a late tick is a late RobotState: the driving loop's misses, or
+    // gaps in the state stream when that loop is in another process.
+    st->deadline_misses(loop_misses_.load() > 0 ? loop_misses_.load() : state_gaps_);
+    st->tick_time_p99_us(tick_p99_us_.load());
+    st->lateness_p99_us(lateness_p99_us_.load());
+    st->lateness_max_us(lateness_max_us_.load());
     status_pub_->Publish(std::move(st));
   }
 
+  void GatherLoopHealth() {
+    tick_p99_us_.store(tick_time_.QuantileUs(0.99));
+    for (const auto& l : context().AllLoopStats()) {
+      lateness_p99_us_.store(l.lateness_p99_us);
+      lateness_max_us_.store(l.lateness_max_us);
+      loop_misses_.store(l.deadline_misses);
+      break;  // the motion host runs one loop: the robot's (or the hardware driver's)
+    }
+  }
+
   std::unique_ptr<WalkingController> controller_;
+  runtime::LatencyHistogram tick_time_;
+  std::atomic<double> tick_p99_us_{0.0}, lateness_p99_us_{0.0}, lateness_max_us_{0.0};
+  std::atomic<std::uint64_t> loop_misses_{0};
+  std::unique_ptr<runtime::Timer> health_timer_;
   double walk_speed_ = 0.3, start_after_s_ = 1.5, stop_at_x_ = 0.0, start_x_ = 0.0;
   double max_state_gap_s_ = 0.02, last_t_ = 0.0;
   bool has_last_t_ = false, walking_started_ = false, stopped_for_distance_ = false;
