@@ -72,7 +72,11 @@ RobotComponent::RobotComponent(const runtime::ComponentOptions& options) : Compo
       "/controller/status", QosProfile::Reliable(1),
       [this](const std::shared_ptr<const ControllerStatus>& s) { OnStatus(s); }, {runtime::Delivery::kInline});
   // In real time the robot drives simulated time, so its loop runs on the wall clock.
-  if (realtime_) create_wall_loop("physics", kControlPeriod, [this](const runtime::TickInfo&) { StepOnce(); });
+  runtime::RealtimeOptions rt;
+  rt.sched_fifo = declare_parameter<bool>("sched_fifo", true);  // a warning, not an error, where refused
+  rt.priority = declare_parameter<int>("sched_priority", 80, {"SCHED_FIFO priority", 1, 99});
+  rt.lock_memory = declare_parameter<bool>("lock_memory", false);
+  if (realtime_) create_wall_loop("physics", kControlPeriod, [this](const runtime::TickInfo&) { StepOnce(); }, rt);
   logger()->info("scenario '{}' ({}), {} terrain boxes, {}", scenario.name, scenario.source, scenario.terrain.size(),
                  realtime_ ? "real time" : "lock-step");
 }
