@@ -63,7 +63,7 @@ RobotComponent::RobotComponent(const runtime::ComponentOptions& options) : Compo
 
   // The control loop's path: in-process, inline, pooled. DDS only if someone outside asks.
   state_pub_ = create_publisher<RobotState>("/robot/state", QosProfile::BestEffort(1), 8);
-  world_pub_ = create_publisher<WorldState>("/sim/world", QosProfile::Reliable(1));
+  world_pub_ = create_publisher<WorldState>("/sim/world", QosProfile::Reliable(1), 8);
   clock_pub_ = create_publisher<rosgraph_msgs::msg::Clock>("/clock", QosProfile::BestEffort(1), 4);
   command_sub_ = create_subscription<JointCommand>(
       "/robot/command", QosProfile::BestEffort(1),
@@ -174,18 +174,19 @@ void RobotComponent::PublishState() {
 
 void RobotComponent::PublishWorld() {
   const GroundTruth& t = robot_->truth();
-  auto w = std::make_shared<WorldState>();
+  // Pooled and refilled in place: after the first few periods this allocates nothing on
+  // the robot's loop (the box list and its names keep their storage).
+  auto w = world_pub_->Borrow();
   w->header().stamp(mc::ToTimeMsg(t.stamp_s));
-  w->header().frame_id("world");
+  if (w->header().frame_id().empty()) w->header().frame_id("world");
   const auto& boxes = robot_->boxes();
-  w->boxes().reserve(boxes.size());
-  for (const Box& b : boxes) {
-    footfall::msg::dds_::TerrainBox_ tb;
-    tb.name(b.name);
-    tb.pose(mc::ToPoseMsg(b.pose));
-    tb.size(mc::ToVector3Msg(b.size));
-    tb.forbidden(b.forbidden);
-    w->boxes().push_back(std::move(tb));
+  w->boxes().resize(boxes.size());
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    auto& tb = w->boxes()[i];
+    tb.name() = boxes[i].name;
+    tb.pose(mc::ToPoseMsg(boxes[i].pose));
+    tb.size(mc::ToVector3Msg(boxes[i].size));
+    tb.forbidden(boxes[i].forbidden);
   }
   w->pelvis(mc::ToPoseMsg(t.pelvis));
   w->camera(mc::ToPoseMsg(t.camera_optical));
@@ -193,7 +194,7 @@ void RobotComponent::PublishWorld() {
   w->right_foot(mc::ToPoseMsg(t.right_sole));
   w->com(mc::ToPointMsg(t.com));
   w->step_events(static_cast<std::uint32_t>(robot_->events_fired()));
-  world_pub_->Publish(std::shared_ptr<const WorldState>(std::move(w)));
+  world_pub_->Publish(std::move(w));
 }
 
 }  // namespace footfall::sim
