@@ -114,9 +114,20 @@ int TopicList(const DomainFlags& f, bool types) {
   return 0;
 }
 
+// Returns as soon as `topic` is seen (any endpoint), after a short settle so that the
+// other endpoints announced in the same discovery burst are counted too; a loaded machine
+// may need most of --wait, an idle one a fraction of a second.
 int TopicInfo(const DomainFlags& f, const std::string& topic, bool verbose) {
   fr::DdsInspector inspector(f.Options());
-  std::this_thread::sleep_for(std::chrono::duration<double>(f.wait_s));
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  const auto seen = [&] {
+    for (const auto& t : inspector.Topics())
+      if (t.ros_name == topic || t.dds_name == topic) return true;
+    return false;
+  };
+  while (!seen() && !g_stop && elapsed() < f.wait_s) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  if (seen()) std::this_thread::sleep_for(std::chrono::duration<double>(std::min(0.5, std::max(0.0, f.wait_s - elapsed()))));
   for (const auto& t : inspector.Topics()) {
     if (t.ros_name != topic && t.dds_name != topic) continue;
     fmt::print("Topic: {} (DDS: {})\nType: {}\nPublisher count: {}\nSubscription count: {}\n", t.ros_name, t.dds_name,

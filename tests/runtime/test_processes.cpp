@@ -119,11 +119,11 @@ TEST(Processes, TopicEchoPrintsASampleFromAnotherProcess) {
   EXPECT_NE(out.find("steps:\n- side: 1\n"), std::string::npos) << out;
   EXPECT_NE(out.find("---"), std::string::npos) << out;
 
-  ft::ChildProcess list({kFootfall, "topic", "list", "-t", "--domain", "32", "--wait", "3"}, dir + "/list.log");
+  ft::ChildProcess list({kFootfall, "topic", "list", "-t", "--domain", "32", "--wait", "6"}, dir + "/list.log");
   ASSERT_TRUE(list.Wait(30));
   EXPECT_NE(list.Output().find("/test/plans [footfall::msg::dds_::FootstepPlan_]"), std::string::npos)
       << list.Output();
-  ft::ChildProcess info({kFootfall, "topic", "info", "/test/plans", "--domain", "32", "--wait", "3"}, dir + "/info.log");
+  ft::ChildProcess info({kFootfall, "topic", "info", "/test/plans", "--domain", "32", "--wait", "20"}, dir + "/info.log");
   ASSERT_TRUE(info.Wait(30));
   EXPECT_NE(info.Output().find("Publisher count: 1"), std::string::npos) << info.Output();
 }
