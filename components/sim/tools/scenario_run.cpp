@@ -43,7 +43,7 @@ class Observer : public fr::Component {
                                                     {fr::Delivery::kInline});
     request_ = create_subscription<FootstepRequest>("/planning/request", fr::QosProfile::Reliable(4),
                                                     [this](const std::shared_ptr<const FootstepRequest>& q) {
-                                                      requests_[q->seq()] = {q->stance().side(), Wall()};
+                                                      requests_[q->seq()] = {StanceSoleNow(q->stance().side()), Wall()};
                                                     },
                                                     {fr::Delivery::kInline});
     plan_ = create_subscription<FootstepPlan>("/planning/footsteps", fr::QosProfile::Reliable(4),
@@ -79,13 +79,9 @@ class Observer : public fr::Component {
     auto it = requests_.find(p.request_seq());
     if (it == requests_.end()) return;
     if (!p.unsolicited()) r_->footstep_update_ms.push_back((Wall() - it->second.second) * 1e3);
-    // Draw the plan in the world from the stance sole's true pose now (lock step: the
-    // request was made this period or the one before).
-    const Eigen::Isometry3d stance = it->second.first == 0 ? robot_->truth().left_sole : robot_->truth().right_sole;
-    const double yaw0 = std::atan2(stance.linear()(1, 0), stance.linear()(0, 0));
-    Eigen::Isometry3d flat = Eigen::Isometry3d::Identity();
-    flat.linear() = Eigen::AngleAxisd(yaw0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    flat.translation() = stance.translation();
+    // Draw the plan in the world from the stance sole's true pose at the request (plans are
+    // relative to it; an unsolicited revision may come after that foot has lifted).
+    const Eigen::Isometry3d& flat = it->second.first;
     int k = 0;
     for (const auto& s : p.steps()) {
       const Eigen::Isometry3d T = flat * mc::FromMsg(s.pose());
@@ -94,10 +90,20 @@ class Observer : public fr::Component {
     }
   }
 
+  // The true stance sole, levelled (yaw only), as the request was made.
+  Eigen::Isometry3d StanceSoleNow(int side) const {
+    const Eigen::Isometry3d stance = side == 0 ? robot_->truth().left_sole : robot_->truth().right_sole;
+    Eigen::Isometry3d flat = Eigen::Isometry3d::Identity();
+    flat.linear() = Eigen::AngleAxisd(std::atan2(stance.linear()(1, 0), stance.linear()(0, 0)), Eigen::Vector3d::UnitZ())
+                        .toRotationMatrix();
+    flat.translation() = stance.translation();
+    return flat;
+  }
+
   ScenarioRunResult* r_;
   const SimRobot* robot_;
   double event_time_ = -1;
-  std::map<std::uint32_t, std::pair<int, double>> requests_;
+  std::map<std::uint32_t, std::pair<Eigen::Isometry3d, double>> requests_;  // stance sole, wall time
   std::shared_ptr<fr::Subscription<footfall::msg::ControllerStatus>> status_;
   std::shared_ptr<fr::Subscription<footfall::msg::FootstepRequest>> request_;
   std::shared_ptr<fr::Subscription<footfall::msg::FootstepPlan>> plan_;
