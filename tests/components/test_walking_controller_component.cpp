@@ -314,3 +314,47 @@ TEST_F(WalkingControllerComponentTest, NanStateBeforeAnyGoodStateIsAnsweredWithH
 
 }  // namespace
 }  // namespace footfall::components_test
+
+namespace footfall::components_test {
+namespace {
+
+// The stabiliser's gains are launch-config parameters with the Stabiliser's own ranges:
+// out of range is an error naming the parameter at construction, never a silent clamp.
+TEST(WalkingControllerParameters, StabiliserGainsOutOfRangeAreRefusedByName) {
+  const std::map<std::string, runtime::ParameterValue> bad[] = {
+      {{"dcm_zmp_gain", 0.5}},        {{"ankle_admittance", 0.1}}, {{"force_admittance", -0.001}},
+      {{"max_leg_offset_m", 0.5}},    {{"damping_rate_gain", 1.0}}, {{"swing_zmp_gain", 0.05}},
+      {{"request_phase", 0.95}},
+  };
+  for (const auto& params : bad) {
+    Graph g;
+    const std::string name = params.begin()->first;
+    try {
+      g.Add("footfall::control::WalkingControllerComponent", "walking_controller", params);
+      ADD_FAILURE() << name << " out of range was accepted";
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find("'" + name + "'"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("outside"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(WalkingControllerParameters, StabiliserGainsInRangeBuildAControllerThatStands) {
+  Graph g;
+  auto* robot = dynamic_cast<sim::RobotComponent*>(&g.Add("footfall::sim::RobotComponent", "robot"));
+  ASSERT_NE(robot, nullptr);
+  g.Add("footfall::control::WalkingControllerComponent", "walking_controller",
+        {{"walk_speed", 0.0}, {"dcm_com_gain", 0.3}, {"dcm_zmp_gain", 3.0}, {"ankle_admittance", 0.02},
+         {"force_admittance", 0.001}, {"max_ankle_offset_rad", 0.05}, {"damping_rate_gain", 0.0}});
+  auto& status = g.Capture<footfall::msg::ControllerStatus>("/controller/status", QosProfile::Reliable(64));
+  g.Start();
+  for (int i = 0; i < 500; ++i) {  // 1 s of lock step
+    robot->StepOnce();
+    g.Spin();
+  }
+  ASSERT_FALSE(status.empty());
+  EXPECT_EQ(status.back().state_name(), "standing");
+}
+
+}  // namespace
+}  // namespace footfall::components_test
