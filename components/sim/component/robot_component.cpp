@@ -56,6 +56,7 @@ RobotComponent::RobotComponent(const runtime::ComponentOptions& options) : Compo
   Scenario scenario = LoadScenario(ResolveScenario(scenario_path));
   sim.noise.seed = scenario.seed + static_cast<std::uint64_t>(trial);
   robot_ = std::make_unique<SimRobot>(scenario, sim);
+  judge_ = std::make_unique<Judge>(scenario);
   world_every_ = std::max(1, static_cast<int>(std::lround(1.0 / (world_rate * kControlPeriod))));
 
   if (realtime_ == false && context().sim_clock() == nullptr)
@@ -149,6 +150,14 @@ void RobotComponent::StepOnce() {
     c->clock(mc::ToTimeMsg(robot_->time()));
     clock_pub_->Publish(std::move(c));
   }
+  const Verdict& v = judge_->Update(robot_->time(), robot_->truth(), robot_->contacts(), &robot_->boxes());
+  if (v.outcome != logged_outcome_) {
+    logged_outcome_ = v.outcome;
+    if (v.outcome == Outcome::kSuccess)
+      logger()->info("verdict: success at {:.2f} s: {}", v.time_s, v.reason);
+    else
+      logger()->warn("verdict: {} at {:.2f} s: {}", OutcomeName(v.outcome), v.time_s, v.reason);
+  }
   PublishState();
   if (robot_->tick() % static_cast<std::uint64_t>(world_every_) == 0) PublishWorld();
 }
@@ -194,6 +203,9 @@ void RobotComponent::PublishWorld() {
   w->right_foot(mc::ToPoseMsg(t.right_sole));
   w->com(mc::ToPointMsg(t.com));
   w->step_events(static_cast<std::uint32_t>(robot_->events_fired()));
+  const Verdict& v = judge_->verdict();
+  w->outcome() = OutcomeName(v.outcome);  // assigned in place: no allocation once sized
+  w->outcome_reason() = v.reason;
   world_pub_->Publish(std::move(w));
 }
 

@@ -3,6 +3,10 @@
 // newest JointCommand, drives the simulated clock, and publishes WorldState (terrain box
 // poses and truth) at a lower rate for the camera, VIO and the judge.
 //
+// It judges its own run (fall, misstep, success, timeout: sim/judge.hpp) from the truth it
+// holds, logs the verdict once and carries it in WorldState, so a free-running or
+// two-host graph says how the walk ended without the scenario runner.
+//
 // Driven either by a lock-step driver (the scenario runner calls StepOnce(); param
 // `realtime: false`, the default), or by its own 500 Hz periodic loop (`realtime: true`).
 #pragma once
@@ -11,6 +15,7 @@
 #include <string>
 
 #include "footfall/runtime/component.hpp"
+#include "footfall/sim/judge.hpp"
 #include "footfall/sim/sim_robot.hpp"
 
 namespace footfall::sim {
@@ -25,6 +30,10 @@ class RobotComponent : public runtime::Component {
   void StepOnce();
 
   const SimRobot& robot() const { return *robot_; }
+  /// The judge's verdict so far (sticky once not kRunning).
+  const Verdict& verdict() const { return judge_->verdict(); }
+  /// Largest pelvis x seen, m.
+  double max_pelvis_x() const { return judge_->max_pelvis_x(); }
   /// Commands refused (non-finite, unknown mode, a tick not yet published) or stale
   /// (answering a tick more than max_command_age_ticks old).
   std::uint64_t commands_rejected() const { return rejected_; }
@@ -38,6 +47,8 @@ class RobotComponent : public runtime::Component {
   void PublishWorld();
 
   std::unique_ptr<SimRobot> robot_;
+  std::unique_ptr<Judge> judge_;
+  Outcome logged_outcome_ = Outcome::kRunning;
   bool realtime_ = false;
   int world_every_ = 5;      // publish WorldState every N control periods
   int max_command_age_ = 5;  // ticks

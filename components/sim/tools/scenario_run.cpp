@@ -153,7 +153,6 @@ ScenarioRunResult RunScenario(const ScenarioRunOptions& options) {
   oo.context = &graph.context();
   oo.name = "scenario_observer";
   Observer observer(oo, &r, &robot->robot());
-  Judge judge(scenario);
   TouchdownRecorder touchdowns;
   r.boxes_start = robot->robot().boxes();
 
@@ -173,7 +172,7 @@ ScenarioRunResult RunScenario(const ScenarioRunOptions& options) {
         observer.OnEvent(t);
       }
       touchdowns.Update(t, sim.truth(), sim.contacts());
-      const Verdict& v = judge.Update(t, sim.truth(), sim.contacts(), &sim.boxes());
+      const Verdict& v = robot->verdict();  // the robot judges its own run each period
       if (const char* w = sim.physics_warning()) {
         r.outcome = "error";
         r.reason = std::string("MuJoCo warning: ") + w;
