@@ -3,7 +3,8 @@
 #
 # `footfall scenario SCENARIO` runs it in lock step (the default main job does that);
 # `footfall run launch_configs/default.yaml` runs it in real time (the robot's own 500 Hz
-# loop drives the simulated clock). vision_host.yaml and motion_host.yaml split it in two.
+# loop drives the simulated clock). On two hosts, run it with `--container vision_host` on
+# one and `--container motion_host` on the other (docs/running_graphs.md).
 launch:
   - dds: {domain_id: 0, transports: [shm, udpv4], discovery: {mode: multicast}}
   - clock: {type: sim}

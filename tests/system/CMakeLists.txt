@@ -2,3 +2,9 @@
 footfall_add_gtest(NAME test_system_scenarios SOURCES test_scenarios.cpp LIBS footfall_scenario_runner TIMEOUT 300)
 add_dependencies(test_system_scenarios footfall_sim_components footfall_mapping_components
                  footfall_planning_components footfall_control_components)
+
+# The default graph split across two processes over DDS (vision host, motion host).
+footfall_add_gtest(NAME test_system_two_host_graph SOURCES test_two_host_graph.cpp LIBS footfall_runtime TIMEOUT 120)
+target_include_directories(test_system_two_host_graph PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime/fixtures)
+add_dependencies(test_system_two_host_graph footfall footfall_sim_components footfall_mapping_components
+                 footfall_planning_components footfall_control_components)
