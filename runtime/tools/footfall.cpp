@@ -93,15 +93,22 @@ void AddDomainFlags(CLI::App* app, DomainFlags* f) {
   app->add_option("--wait", f->wait_s, "seconds to wait for discovery")->check(CLI::NonNegativeNumber);
 }
 
-// Waits until `topic` is discovered with a type; returns it or "".
-fr::DiscoveredTopic WaitForTopic(fr::DdsInspector& inspector, const std::string& topic, double wait_s) {
+// Polls discovery until a topic satisfies `match` or wait_s passes; returns it, or a topic
+// with an empty type_name.
+template <class Match>
+fr::DiscoveredTopic WaitForTopic(fr::DdsInspector& inspector, double wait_s, Match match) {
   const auto start = std::chrono::steady_clock::now();
   for (;;) {
     for (const auto& t : inspector.Topics())
-      if (t.ros_name == topic && t.writers > 0) return t;
+      if (match(t)) return t;
     if (g_stop || std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > wait_s) return {};
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
+}
+
+// Waits until `topic` has a publisher; returns it, or a topic with an empty type_name.
+fr::DiscoveredTopic WaitForPublisher(fr::DdsInspector& inspector, const std::string& topic, double wait_s) {
+  return WaitForTopic(inspector, wait_s, [&](const fr::DiscoveredTopic& t) { return t.ros_name == topic && t.writers > 0; });
 }
 
 int TopicList(const DomainFlags& f, bool types) {
@@ -119,17 +126,15 @@ int TopicList(const DomainFlags& f, bool types) {
 // may need most of --wait, an idle one a fraction of a second.
 int TopicInfo(const DomainFlags& f, const std::string& topic, bool verbose) {
   fr::DdsInspector inspector(f.Options());
+  const auto named = [&](const fr::DiscoveredTopic& t) { return t.ros_name == topic || t.dds_name == topic; };
   const auto start = std::chrono::steady_clock::now();
-  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  const auto seen = [&] {
-    for (const auto& t : inspector.Topics())
-      if (t.ros_name == topic || t.dds_name == topic) return true;
-    return false;
-  };
-  while (!seen() && !g_stop && elapsed() < f.wait_s) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  if (seen()) std::this_thread::sleep_for(std::chrono::duration<double>(std::min(0.5, std::max(0.0, f.wait_s - elapsed()))));
-  for (const auto& t : inspector.Topics()) {
-    if (t.ros_name != topic && t.dds_name != topic) continue;
+  fr::DiscoveredTopic t = WaitForTopic(inspector, f.wait_s, named);
+  if (!t.type_name.empty()) {
+    const double left = f.wait_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::this_thread::sleep_for(std::chrono::duration<double>(std::clamp(left, 0.0, 0.5)));
+    t = WaitForTopic(inspector, 0.0, named);  // the counts after the settle
+  }
+  if (!t.type_name.empty()) {
     fmt::print("Topic: {} (DDS: {})\nType: {}\nPublisher count: {}\nSubscription count: {}\n", t.ros_name, t.dds_name,
                t.type_name, t.writers, t.readers);
     if (verbose)
@@ -156,7 +161,7 @@ int TopicEcho(const DomainFlags& f, const std::string& topic, int count, double 
     schema.AddFile(ss.str(), path);
   }
   fr::DdsInspector inspector(f.Options());
-  const auto t = WaitForTopic(inspector, topic, f.wait_s);
+  const auto t = WaitForPublisher(inspector, topic, f.wait_s);
   if (t.type_name.empty()) {
     fmt::print(stderr, "footfall topic echo: no publisher of '{}' seen on domain {} within {} s\n", topic, f.domain,
                f.wait_s);
@@ -208,7 +213,7 @@ int TopicEcho(const DomainFlags& f, const std::string& topic, int count, double 
 
 int TopicHz(const DomainFlags& f, const std::string& topic, double window_s, double duration_s) {
   fr::DdsInspector inspector(f.Options());
-  const auto t = WaitForTopic(inspector, topic, f.wait_s);
+  const auto t = WaitForPublisher(inspector, topic, f.wait_s);
   if (t.type_name.empty()) {
     fmt::print(stderr, "footfall topic hz: no publisher of '{}' seen within {} s\n", topic, f.wait_s);
     return 1;

@@ -51,7 +51,11 @@ class WalkingControllerComponent : public runtime::Component {
     WalkingControllerOptions o;
     o.preview.com_height = declare_parameter<double>("com_height", o.preview.com_height, {"LIPM CoM height, m", 0.3, 1.5});
     o.preview.horizon_s = declare_parameter<double>("preview_horizon_s", o.preview.horizon_s, {"preview horizon, s", 0.2, 5.0});
-    DeclareStabiliserParameters(&o.stabiliser);
+    // Every stabiliser gain (paper Sec. VI-B) under its field name, with the range the
+    // Stabiliser enforces: a bad value is a launch-config error, not a clamp at run time.
+    VisitGains(&o.stabiliser, [this](const char* name, double& field, double lo, double hi, const char* what) {
+      field = declare_parameter<double>(name, field, {what, lo, hi});
+    });
     o.swing_zmp_gain = declare_parameter<double>("swing_zmp_gain", o.swing_zmp_gain,
                                                  {"swing-leg ZMP compensation, s^2 (0 = off)", 0.0, 0.02});
     o.request_phase = declare_parameter<double>("request_phase", o.request_phase,
@@ -95,28 +99,6 @@ class WalkingControllerComponent : public runtime::Component {
   const WalkingController& controller() const { return *controller_; }
 
  private:
-  // The stabiliser's gains (paper Sec. VI-B), with the ranges the Stabiliser itself
-  // enforces, so a bad value is a launch-config error instead of a clamp at run time.
-  void DeclareStabiliserParameters(StabiliserOptions* s) {
-    s->dcm_com_gain = declare_parameter<double>("dcm_com_gain", s->dcm_com_gain, {"DCM feedback into the commanded CoM", 0.0, 2.0});
-    s->dcm_zmp_gain = declare_parameter<double>("dcm_zmp_gain", s->dcm_zmp_gain, {"capture-point feedback gain k_zmp", 1.0, 6.0});
-    s->max_com_correction_m =
-        declare_parameter<double>("max_com_correction_m", s->max_com_correction_m, {"limit of the DCM CoM correction per axis, m", 0.0, 0.2});
-    s->damping_stiffness_gain = declare_parameter<double>("damping_stiffness_gain", s->damping_stiffness_gain,
-                                                          {"vibration damping k_p (0 = off)", 0.0, 2.0});
-    s->damping_rate_gain =
-        declare_parameter<double>("damping_rate_gain", s->damping_rate_gain, {"vibration damping k_d, s (0 = off)", 0.0, 0.5});
-    s->ankle_admittance =
-        declare_parameter<double>("ankle_admittance", s->ankle_admittance, {"ankle torque control K_a, rad/(N m s)", 0.0, 0.05});
-    s->ankle_recovery_s = declare_parameter<double>("ankle_recovery_s", s->ankle_recovery_s, {"ankle recovery time T_a, s", 0.05, 10.0});
-    s->max_ankle_offset_rad =
-        declare_parameter<double>("max_ankle_offset_rad", s->max_ankle_offset_rad, {"ankle compliance limit, rad", 0.0, 0.3});
-    s->force_admittance = declare_parameter<double>("force_admittance", s->force_admittance,
-                                                    {"leg-length force control K_z, m/(N s)", 0.0, 0.002});
-    s->force_recovery_s = declare_parameter<double>("force_recovery_s", s->force_recovery_s, {"leg-length recovery time T_z, s", 0.02, 10.0});
-    s->max_leg_offset_m = declare_parameter<double>("max_leg_offset_m", s->max_leg_offset_m, {"leg-length offset limit, m", 0.0, 0.1});
-  }
-
   // A plan converted off the control thread, handed over through the mailbox.
   struct PendingPlan {
     bool full = false;

@@ -34,17 +34,7 @@ Stabiliser::Stabiliser(const StabiliserOptions& options) : options_(options) {
   ClampGain("velocity_cutoff_hz", o.velocity_cutoff_hz, 1.0, 1000.0, warnings_);
   ClampGain("gravity", o.gravity, 1.0, 20.0, warnings_);
   ClampGain("mass", o.mass, 1.0, 500.0, warnings_);
-  ClampGain("dcm_com_gain", o.dcm_com_gain, 0.0, 2.0, warnings_);
-  ClampGain("dcm_zmp_gain", o.dcm_zmp_gain, 1.0, 6.0, warnings_);
-  ClampGain("max_com_correction_m", o.max_com_correction_m, 0.0, 0.2, warnings_);
-  ClampGain("damping_stiffness_gain", o.damping_stiffness_gain, 0.0, 2.0, warnings_);
-  ClampGain("damping_rate_gain", o.damping_rate_gain, 0.0, 0.5, warnings_);
-  ClampGain("ankle_admittance", o.ankle_admittance, 0.0, 0.05, warnings_);
-  ClampGain("ankle_recovery_s", o.ankle_recovery_s, 0.05, 10.0, warnings_);
-  ClampGain("max_ankle_offset_rad", o.max_ankle_offset_rad, 0.0, 0.3, warnings_);
-  ClampGain("force_admittance", o.force_admittance, 0.0, 0.002, warnings_);
-  ClampGain("force_recovery_s", o.force_recovery_s, 0.02, 10.0, warnings_);
-  ClampGain("max_leg_offset_m", o.max_leg_offset_m, 0.0, 0.1, warnings_);
+  VisitGains(&o, [this](const char* name, double& v, double lo, double hi, const char*) { ClampGain(name, v, lo, hi, warnings_); });
   ClampGain("foot_length", o.foot_length, 0.01, 1.0, warnings_);
   ClampGain("foot_width", o.foot_width, 0.01, 1.0, warnings_);
   ClampGain("contact_force_n", o.contact_force_n, 0.0, 1000.0, warnings_);

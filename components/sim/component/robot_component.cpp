@@ -150,9 +150,9 @@ void RobotComponent::StepOnce() {
     c->clock(mc::ToTimeMsg(robot_->time()));
     clock_pub_->Publish(std::move(c));
   }
+  const Outcome before = judge_->verdict().outcome;
   const Verdict& v = judge_->Update(robot_->time(), robot_->truth(), robot_->contacts(), &robot_->boxes());
-  if (v.outcome != logged_outcome_) {
-    logged_outcome_ = v.outcome;
+  if (v.outcome != before) {  // the verdict is sticky: this logs once
     if (v.outcome == Outcome::kSuccess)
       logger()->info("verdict: success at {:.2f} s: {}", v.time_s, v.reason);
     else

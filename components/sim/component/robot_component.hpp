@@ -32,8 +32,6 @@ class RobotComponent : public runtime::Component {
   const SimRobot& robot() const { return *robot_; }
   /// The judge's verdict so far (sticky once not kRunning).
   const Verdict& verdict() const { return judge_->verdict(); }
-  /// Largest pelvis x seen, m.
-  double max_pelvis_x() const { return judge_->max_pelvis_x(); }
   /// Commands refused (non-finite, unknown mode, a tick not yet published) or stale
   /// (answering a tick more than max_command_age_ticks old).
   std::uint64_t commands_rejected() const { return rejected_; }
@@ -48,7 +46,6 @@ class RobotComponent : public runtime::Component {
 
   std::unique_ptr<SimRobot> robot_;
   std::unique_ptr<Judge> judge_;
-  Outcome logged_outcome_ = Outcome::kRunning;
   bool realtime_ = false;
   int world_every_ = 5;      // publish WorldState every N control periods
   int max_command_age_ = 5;  // ticks

@@ -47,6 +47,25 @@ struct StabiliserOptions {
   double contact_force_n = 30.0;      ///< fz above which a foot is in contact, N
 };
 
+/// Calls f(name, field, lo, hi, description) for every gain of `o` a launch config may set,
+/// with the range the Stabiliser enforces: the one table behind both the Stabiliser's clamp
+/// and the walking_controller component's parameters, so the two cannot drift apart.
+/// (z_c, g, the mass and the foot size are not gains: the controller facade copies them.)
+template <class F>
+void VisitGains(StabiliserOptions* o, F&& f) {
+  f("dcm_com_gain", o->dcm_com_gain, 0.0, 2.0, "DCM feedback into the commanded CoM");
+  f("dcm_zmp_gain", o->dcm_zmp_gain, 1.0, 6.0, "capture-point feedback gain k_zmp");
+  f("max_com_correction_m", o->max_com_correction_m, 0.0, 0.2, "limit of the DCM CoM correction per axis, m");
+  f("damping_stiffness_gain", o->damping_stiffness_gain, 0.0, 2.0, "vibration damping k_p (0 = off)");
+  f("damping_rate_gain", o->damping_rate_gain, 0.0, 0.5, "vibration damping k_d, s (0 = off)");
+  f("ankle_admittance", o->ankle_admittance, 0.0, 0.05, "ankle torque control K_a, rad/(N m s)");
+  f("ankle_recovery_s", o->ankle_recovery_s, 0.05, 10.0, "ankle recovery time T_a, s");
+  f("max_ankle_offset_rad", o->max_ankle_offset_rad, 0.0, 0.3, "ankle compliance limit, rad");
+  f("force_admittance", o->force_admittance, 0.0, 0.002, "leg-length force control K_z, m/(N s)");
+  f("force_recovery_s", o->force_recovery_s, 0.02, 10.0, "leg-length recovery time T_z, s");
+  f("max_leg_offset_m", o->max_leg_offset_m, 0.0, 0.1, "leg-length offset limit, m");
+}
+
 /// What the stabiliser reads each tick.
 struct StabiliserInput {
   Eigen::Vector3d com_ref = Eigen::Vector3d::Zero();      ///< from the preview controller, m
