@@ -18,8 +18,12 @@
 #include <fastrtps/utils/IPLocator.h>
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <random>
 #include <sstream>
 #include <stdexcept>
+
+#include "footfall/runtime/clock.hpp"
 
 #include "footfall/runtime/logger.hpp"
 
@@ -42,6 +46,36 @@ std::string DdsOptions::Validate() const {
   if (discovery == Discovery::kPeers && peers.empty())
     return "discovery mode peers needs at least one address in peers";
   return "";
+}
+
+std::string GuidToString(const Guid& guid) {
+  std::string s;
+  s.reserve(48);
+  for (std::size_t i = 0; i < guid.size(); ++i) {
+    if (i > 0) s += i == 12 ? '|' : '.';
+    s += fmt::format("{:02x}", guid[i]);
+  }
+  return s;
+}
+
+Guid NewLocalPublisherGuid(const DdsParticipant* participant) {
+  // Without DDS the prefix only has to tell this process from others: random, once.
+  static const std::array<std::uint8_t, 12> kRandomPrefix = [] {
+    std::random_device rd;
+    std::array<std::uint8_t, 12> p{};
+    for (auto& b : p) b = static_cast<std::uint8_t>(rd());
+    return p;
+  }();
+  static std::atomic<std::uint32_t> next_entity{0};
+  const std::uint32_t key = next_entity.fetch_add(1, std::memory_order_relaxed) + 1;
+  Guid g{};
+  const auto prefix = participant ? participant->guid_prefix_bytes() : kRandomPrefix;
+  std::copy(prefix.begin(), prefix.end(), g.begin());
+  g[12] = static_cast<std::uint8_t>(key >> 16);
+  g[13] = static_cast<std::uint8_t>(key >> 8);
+  g[14] = static_cast<std::uint8_t>(key);
+  g[15] = 0x43;  // RTPS entity kind: vendor-specific (01xxxxxx), writer without key
+  return g;
 }
 
 std::string RosTopicToDds(const std::string& ros_topic) {
@@ -178,7 +212,14 @@ class ReaderImpl final : public DdsReader, public dds::DataReaderListener {
         own_dropped_.fetch_add(1);  // already delivered in-process by pointer
         continue;
       }
-      handler_(std::move(sample));
+      MessageInfo mi;
+      const rtps::GUID_t& writer = info.sample_identity.writer_guid();
+      std::copy(std::begin(writer.guidPrefix.value), std::end(writer.guidPrefix.value), mi.publisher_guid.begin());
+      std::copy(std::begin(writer.entityId.value), std::end(writer.entityId.value), mi.publisher_guid.begin() + 12);
+      mi.from_dds = true;
+      mi.source_timestamp_ns = static_cast<std::int64_t>(info.source_timestamp.to_ns());
+      mi.reception_timestamp_ns = SystemTimeNow().ns;
+      handler_(std::move(sample), mi);
     }
   }
   dds::DataReader* reader_ = nullptr;
@@ -239,6 +280,12 @@ std::string DdsParticipant::guid_prefix() const {
   std::ostringstream s;
   s << impl_->prefix;
   return s.str();
+}
+
+std::array<std::uint8_t, 12> DdsParticipant::guid_prefix_bytes() const {
+  std::array<std::uint8_t, 12> out{};
+  std::copy(std::begin(impl_->prefix.value), std::end(impl_->prefix.value), out.begin());
+  return out;
 }
 
 std::unique_ptr<DdsWriter> DdsParticipant::CreateWriter(const std::string& ros_topic,

@@ -37,3 +37,6 @@ target_include_directories(cyclone_plan_reader PRIVATE ${CYC_GEN})
 target_link_libraries(cyclone_plan_reader PRIVATE CycloneDDS::ddsc)
 target_compile_options(cyclone_plan_reader PRIVATE -w)
 add_dependencies(test_runtime_processes cyclone_plan_reader)
+
+# Replaces the global operator new (counting), so it is a binary of its own.
+footfall_add_gtest(NAME test_runtime_allocations SOURCES test_allocations.cpp LIBS ${RT_LIBS})

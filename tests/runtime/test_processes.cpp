@@ -285,3 +285,50 @@ TEST(Processes, DiscoveryServerConnectsProcessesWithoutMulticast) {
   for (std::uint32_t i = 0; i < 10; ++i) EXPECT_EQ(ft::PlanDigest(*collector.got[i]), ft::PlanDigest(ft::MakePlan(i)));
   ctx.Stop();
 }
+
+TEST(Processes, SampleFromAnotherProcessCarriesThatProcesssWriterGuid) {
+  const std::string dir = ft::TempDir("writer_guid");
+  ft::WriteFile(dir + "/talker.yaml", TalkerConfig(51, 5, 0.01, 1, "shm, udpv4"));
+  fr::ContextOptions o;
+  o.dds.domain_id = 51;
+  fr::Context ctx(o);
+  fr::ComponentOptions co;
+  co.context = &ctx;
+  co.name = "collector";
+  fr::Component c(co);
+  auto local_pub = c.create_publisher<FootstepPlan>("/test/plans", fr::QosProfile::Reliable(100));
+  std::mutex mutex;
+  std::vector<fr::MessageInfo> infos;
+  auto sub = c.create_subscription<FootstepPlan>(
+      "/test/plans", fr::QosProfile::Reliable(100),
+      [&](const std::shared_ptr<const FootstepPlan>&, const fr::MessageInfo& i) {
+        std::lock_guard<std::mutex> lock(mutex);
+        infos.push_back(i);
+      });
+  ctx.Start();
+  local_pub->Publish(std::make_shared<const FootstepPlan>());
+  ft::ChildProcess talker({kFootfall, "run", dir + "/talker.yaml", "--duration", "30"}, dir + "/talker.log");
+  ASSERT_TRUE(WaitFor(
+      [&] {
+        std::lock_guard<std::mutex> lock(mutex);
+        return infos.size() >= 6;
+      },
+      30))
+      << talker.Output();
+  std::lock_guard<std::mutex> lock(mutex);
+  const auto own_prefix = ctx.dds()->guid_prefix_bytes();
+  ASSERT_EQ(infos[0].publisher_guid, local_pub->guid());
+  EXPECT_FALSE(infos[0].from_dds);
+  const fr::Guid remote = infos[1].publisher_guid;
+  EXPECT_NE(remote, local_pub->guid());
+  EXPECT_FALSE(std::equal(own_prefix.begin(), own_prefix.end(), remote.begin()))
+      << "the remote writer has this process's prefix: " << fr::GuidToString(remote);
+  for (std::size_t k = 1; k < infos.size(); ++k) {
+    EXPECT_TRUE(infos[k].from_dds) << k;
+    EXPECT_EQ(infos[k].publisher_guid, remote) << "one writer sent every remote sample: " << k;
+    EXPECT_GT(infos[k].source_timestamp_ns, 0);
+    // The same host's CLOCK_REALTIME on both sides: received within a minute of sending.
+    EXPECT_LT(std::abs(infos[k].reception_timestamp_ns - infos[k].source_timestamp_ns), 60 * fr::kNsPerSecond);
+  }
+  ctx.Stop();
+}

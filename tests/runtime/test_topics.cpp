@@ -2,7 +2,9 @@
 // keep-last queues, latching, type checks, and no DDS traffic without remote readers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <set>
 #include <thread>
 
 #include "footfall/runtime/component.hpp"
@@ -199,4 +201,95 @@ TEST(Topics, WithDdsButNoRemoteReaderNothingIsSerialized) {
   for (int i = 0; i < 20; ++i) talker.pub->Publish(std::make_shared<const FootstepPlan>());
   EXPECT_EQ(listener.Got().size(), 20u);  // each exactly once: no echo back from DDS
   EXPECT_EQ(talker.pub->counters().sent_to_dds, 0u);
+}
+
+TEST(MessageInfo, TwoPublishersInOneProcessAreToldApart) {
+  fr::Context ctx(InProcess(0));
+  fr::Component a(Named(&ctx, "a")), b(Named(&ctx, "b")), c(Named(&ctx, "c"));
+  auto pub_a = a.create_publisher<FootstepPlan>("/plans", fr::QosProfile::Reliable());
+  auto pub_b = b.create_publisher<FootstepPlan>("/plans", fr::QosProfile::Reliable());
+  std::vector<fr::MessageInfo> infos;
+  auto sub = c.create_subscription<FootstepPlan>(
+      "/plans", fr::QosProfile::Reliable(),
+      [&](const std::shared_ptr<const FootstepPlan>&, const fr::MessageInfo& i) { infos.push_back(i); },
+      {fr::Delivery::kInline});
+  const std::int64_t before = fr::SystemTimeNow().ns;
+  pub_a->Publish(std::make_shared<const FootstepPlan>());
+  pub_b->Publish(std::make_shared<const FootstepPlan>());
+  pub_a->Publish(std::make_shared<const FootstepPlan>());
+  const std::int64_t after = fr::SystemTimeNow().ns;
+  ASSERT_EQ(infos.size(), 3u);
+  EXPECT_EQ(infos[0].publisher_guid, pub_a->guid());
+  EXPECT_EQ(infos[1].publisher_guid, pub_b->guid());
+  EXPECT_EQ(infos[2].publisher_guid, pub_a->guid());
+  EXPECT_NE(pub_a->guid(), pub_b->guid()) << fr::GuidToString(pub_a->guid());
+  // One process: one prefix (12 bytes), two entity ids.
+  EXPECT_TRUE(std::equal(pub_a->guid().begin(), pub_a->guid().begin() + 12, pub_b->guid().begin()));
+  for (const auto& i : infos) {
+    EXPECT_FALSE(i.from_dds);
+    EXPECT_GE(i.source_timestamp_ns, before);
+    EXPECT_LE(i.source_timestamp_ns, after);
+    EXPECT_GE(i.reception_timestamp_ns, i.source_timestamp_ns);
+  }
+  EXPECT_LE(infos[0].source_timestamp_ns, infos[2].source_timestamp_ns);
+}
+
+TEST(MessageInfo, QueuedAndOneArgumentSubscribersOnOneTopicBothGetThePointer) {
+  fr::Context ctx(InProcess(0));
+  fr::Component c(Named(&ctx, "c"));
+  auto pub = c.create_publisher<FootstepPlan>("/plans", fr::QosProfile::Reliable());
+  std::shared_ptr<const FootstepPlan> plain, with_info;
+  fr::MessageInfo info;
+  auto s1 = c.create_subscription<FootstepPlan>("/plans", fr::QosProfile::Reliable(),
+                                                [&](const std::shared_ptr<const FootstepPlan>& m) { plain = m; });
+  auto s2 = c.create_subscription<FootstepPlan>(
+      "/plans", fr::QosProfile::Reliable(), [&](const std::shared_ptr<const FootstepPlan>& m, const fr::MessageInfo& i) {
+        with_info = m;
+        info = i;
+      });
+  auto p = std::make_shared<const FootstepPlan>();
+  pub->Publish(p);
+  ctx.executor().RunUntilIdle();
+  EXPECT_EQ(plain.get(), p.get());
+  EXPECT_EQ(with_info.get(), p.get());
+  EXPECT_EQ(info.publisher_guid, pub->guid());
+  EXPECT_GT(info.source_timestamp_ns, 0);
+}
+
+TEST(MessageInfo, LatchedSampleKeepsItsPublisherAndStamp) {
+  fr::Context ctx(InProcess(0));
+  fr::Component c(Named(&ctx, "c"));
+  auto pub = c.create_publisher<FootstepPlan>("/latched", fr::QosProfile::Latched());
+  const std::int64_t before = fr::SystemTimeNow().ns;
+  pub->Publish(std::make_shared<const FootstepPlan>());
+  fr::MessageInfo info;
+  int got = 0;
+  auto sub = c.create_subscription<FootstepPlan>(
+      "/latched", fr::QosProfile::Latched(),
+      [&](const std::shared_ptr<const FootstepPlan>&, const fr::MessageInfo& i) {
+        info = i;
+        ++got;
+      },
+      {fr::Delivery::kInline});
+  ASSERT_EQ(got, 1);
+  EXPECT_EQ(info.publisher_guid, pub->guid());
+  EXPECT_GE(info.source_timestamp_ns, before);
+}
+
+TEST(MessageInfo, GuidToStringShowsPrefixAndEntity) {
+  fr::Guid g{};
+  for (std::size_t i = 0; i < g.size(); ++i) g[i] = static_cast<std::uint8_t>(i * 17);
+  EXPECT_EQ(fr::GuidToString(g), "00.11.22.33.44.55.66.77.88.99.aa.bb|cc.dd.ee.ff");
+}
+
+TEST(MessageInfo, WithDdsTheLocalPrefixIsTheParticipants) {
+  fr::ContextOptions o;
+  o.executor_threads = 0;
+  o.dds.domain_id = 77;
+  o.dds.udpv4 = false;
+  fr::Context ctx(o);
+  Talker talker(Named(&ctx, "talker"));
+  const auto prefix = ctx.dds()->guid_prefix_bytes();
+  EXPECT_TRUE(std::equal(prefix.begin(), prefix.end(), talker.pub->guid().begin()));
+  EXPECT_EQ(talker.pub->guid()[15], 0x43);  // vendor-specific kind: never a DataWriter's GUID
 }

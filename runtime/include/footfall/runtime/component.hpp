@@ -85,6 +85,21 @@ class Component {
       const std::string& topic, QosProfile qos,
       std::function<void(const std::shared_ptr<const T>&)> callback,
       SubscriptionOptions options = {}) {
+    return Subscribe<T>(topic, qos, std::move(callback), options);
+  }
+  /// The same, with the sample's MessageInfo (writer GUID, source and reception time).
+  template <class T>
+  std::shared_ptr<Subscription<T>> create_subscription(
+      const std::string& topic, QosProfile qos,
+      std::function<void(const std::shared_ptr<const T>&, const MessageInfo&)> callback,
+      SubscriptionOptions options = {}) {
+    return Subscribe<T>(topic, qos, std::move(callback), options);
+  }
+
+ private:
+  template <class T, class Callback>
+  std::shared_ptr<Subscription<T>> Subscribe(const std::string& topic, QosProfile qos, Callback callback,
+                                             SubscriptionOptions options) {
     const std::string resolved = ResolveTopic(topic);
     qos = EffectiveQos(resolved, qos);
     auto& entry = context_->GetTopic<T>(resolved);
@@ -94,6 +109,8 @@ class Component {
     entry.EnsureReader(qos);
     return std::make_shared<Subscription<T>>(&entry, std::move(core), qos);
   }
+
+ public:
 
   /// A timer on the component's clock (simulated or wall); callbacks run on its strand.
   std::unique_ptr<Timer> create_timer(double period_s, std::function<void()> callback);

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "footfall/runtime/message_info.hpp"
 #include "footfall/runtime/qos.hpp"
 
 namespace eprosima::fastdds::dds {
@@ -24,6 +25,8 @@ class TopicDataType;
 }
 
 namespace footfall::runtime {
+
+class DdsParticipant;
 
 struct DdsOptions {
   enum class Discovery { kMulticast, kServer, kPeers };
@@ -45,6 +48,11 @@ std::string RosTopicToDds(const std::string& ros_topic);
 /// The inverse for "rt/..." names; other names are returned as they are.
 std::string DdsTopicToRos(const std::string& dds_topic);
 
+/// A new GUID for an in-process publisher: `participant`'s GUID prefix (or, when it is
+/// null, a random prefix drawn once per process) and the next entity id of the process,
+/// of vendor-specific kind 0x43 (never a DataWriter's). Thread-safe.
+Guid NewLocalPublisherGuid(const DdsParticipant* participant);
+
 class DdsWriter {
  public:
   virtual ~DdsWriter() = default;
@@ -64,8 +72,9 @@ class DdsReader {
 
 /// Creates a fresh sample of the topic's type for the reader to fill.
 using SampleFactory = std::function<std::shared_ptr<void>()>;
-/// Receives a filled sample (on a Fast DDS listener thread).
-using SampleHandler = std::function<void(std::shared_ptr<void>)>;
+/// Receives a filled sample and its writer GUID and timestamps (on a Fast DDS listener
+/// thread).
+using SampleHandler = std::function<void(std::shared_ptr<void>, const MessageInfo&)>;
 /// Creates the TopicDataType of a type (Fast DDS takes ownership).
 using TypeFactory = std::function<eprosima::fastdds::dds::TopicDataType*()>;
 
@@ -86,6 +95,8 @@ class DdsParticipant {
   const DdsOptions& options() const { return options_; }
   /// The participant's GUID prefix as text (for logs and `topic info`).
   std::string guid_prefix() const;
+  /// The same prefix as bytes: the first 12 bytes of every GUID of this participant.
+  std::array<std::uint8_t, 12> guid_prefix_bytes() const;
 
   struct Impl;
 

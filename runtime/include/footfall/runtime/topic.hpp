@@ -10,6 +10,10 @@
 // component's strand; a keep-last queue of QoS depth, overflow counted) or inline (the
 // callback runs in the publisher's thread before Publish() returns: the control loop's
 // path, for short non-blocking callbacks only).
+//
+// A subscription may take the sample's MessageInfo too (writer GUID, source and reception
+// timestamps; message_info.hpp). The in-process path builds it on the stack, so inline
+// delivery stays allocation-free, and reads the clock only when such a subscription exists.
 #pragma once
 
 #include <atomic>
@@ -24,8 +28,10 @@
 #include <vector>
 
 #include "footfall/runtime/callback_executor.hpp"
+#include "footfall/runtime/clock.hpp"
 #include "footfall/runtime/dds_participant.hpp"
 #include "footfall/runtime/logger.hpp"
+#include "footfall/runtime/message_info.hpp"
 #include "footfall/runtime/message_pool.hpp"
 #include "footfall/runtime/message_traits.hpp"
 #include "footfall/runtime/qos.hpp"
@@ -71,18 +77,26 @@ template <class T>
 class SubscriptionCore : public std::enable_shared_from_this<SubscriptionCore<T>> {
  public:
   using Callback = std::function<void(const std::shared_ptr<const T>&)>;
+  using InfoCallback = std::function<void(const std::shared_ptr<const T>&, const MessageInfo&)>;
 
   SubscriptionCore(std::string topic, Callback cb, Delivery delivery, int depth,
                    std::shared_ptr<Strand> strand)
       : topic_(std::move(topic)), cb_(std::move(cb)), delivery_(delivery),
         depth_(static_cast<std::size_t>(depth)), strand_(std::move(strand)) {}
+  SubscriptionCore(std::string topic, InfoCallback cb, Delivery delivery, int depth,
+                   std::shared_ptr<Strand> strand)
+      : topic_(std::move(topic)), info_cb_(std::move(cb)), delivery_(delivery),
+        depth_(static_cast<std::size_t>(depth)), strand_(std::move(strand)) {}
+
+  /// True when the callback takes MessageInfo (the topic then stamps source time).
+  bool wants_info() const { return static_cast<bool>(info_cb_); }
 
   /// Any thread. Inline: runs the callback now. Queued: enqueues (keep-last).
-  void Deliver(const std::shared_ptr<const T>& msg) {
+  void Deliver(const std::shared_ptr<const T>& msg, const MessageInfo& info) {
     if (!active_.load(std::memory_order_acquire)) return;
     received_.fetch_add(1, std::memory_order_relaxed);
     if (delivery_ == Delivery::kInline) {
-      Invoke(msg);
+      Invoke(msg, info);
       return;
     }
     bool schedule = false;
@@ -92,7 +106,7 @@ class SubscriptionCore : public std::enable_shared_from_this<SubscriptionCore<T>
         queue_.pop_front();
         dropped_.fetch_add(1, std::memory_order_relaxed);
       }
-      queue_.push_back(msg);
+      queue_.push_back(Queued{msg, info});
       if (!drain_scheduled_) drain_scheduled_ = schedule = true;
     }
     if (schedule) {
@@ -117,25 +131,33 @@ class SubscriptionCore : public std::enable_shared_from_this<SubscriptionCore<T>
  private:
   void Drain() {
     for (;;) {
-      std::shared_ptr<const T> msg;
+      Queued q;
       {
         std::lock_guard<std::mutex> lock(mutex_);
         if (queue_.empty()) {
           drain_scheduled_ = false;
           return;
         }
-        msg = std::move(queue_.front());
+        q = std::move(queue_.front());
         queue_.pop_front();
       }
-      Invoke(msg);
+      Invoke(q.msg, q.info);
     }
   }
 
-  void Invoke(const std::shared_ptr<const T>& msg) {
+  struct Queued {
+    std::shared_ptr<const T> msg;
+    MessageInfo info;
+  };
+
+  void Invoke(const std::shared_ptr<const T>& msg, const MessageInfo& info) {
     in_flight_.fetch_add(1, std::memory_order_acq_rel);
     if (active_.load(std::memory_order_acquire)) {
       try {
-        cb_(msg);
+        if (info_cb_)
+          info_cb_(msg, info);
+        else
+          cb_(msg);
       } catch (const std::exception& e) {
         GetLogger("topic")->error("subscription callback on '{}' threw: {}", topic_, e.what());
       }
@@ -145,11 +167,12 @@ class SubscriptionCore : public std::enable_shared_from_this<SubscriptionCore<T>
 
   std::string topic_;
   Callback cb_;
+  InfoCallback info_cb_;
   Delivery delivery_;
   std::size_t depth_;
   std::shared_ptr<Strand> strand_;
   std::mutex mutex_;
-  std::deque<std::shared_ptr<const T>> queue_;
+  std::deque<Queued> queue_;
   bool drain_scheduled_ = false;
   std::atomic<bool> active_{true};
   std::atomic<int> in_flight_{0};
@@ -186,38 +209,57 @@ class TopicEntry final : public TopicEntryBase {
     if (!qos.cross_process || dds_ == nullptr || reader_) return;
     reader_ = dds_->CreateReader(
         name(), dds_type_name(), &NewType, qos, [] { return std::static_pointer_cast<void>(std::make_shared<T>()); },
-        [this](std::shared_ptr<void> sample) {
+        [this](std::shared_ptr<void> sample, const MessageInfo& info) {
           received_from_dds_.fetch_add(1, std::memory_order_relaxed);
-          DeliverLocal(std::static_pointer_cast<const T>(sample));
+          DeliverLocal(std::static_pointer_cast<const T>(sample), info);
         });
   }
 
   void Add(const std::shared_ptr<Core>& core, Durability durability) {
     std::shared_ptr<const T> latched;
+    MessageInfo latched_info;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       auto next = std::make_shared<List>(*std::atomic_load(&subs_));
       next->push_back(core);
       std::atomic_store(&subs_, std::shared_ptr<const List>(std::move(next)));
-      if (durability == Durability::kTransientLocal) latched = std::atomic_load(&last_);
+      if (core->wants_info()) info_subs_.fetch_add(1, std::memory_order_relaxed);
+      if (durability == Durability::kTransientLocal) {
+        latched = last_;
+        latched_info = last_info_;
+      }
     }
-    if (latched) core->Deliver(latched);  // a late joiner gets the latched sample
+    if (latched) core->Deliver(latched, latched_info);  // a late joiner gets the latched sample
   }
 
   void Remove(const Core* core) {
     std::lock_guard<std::mutex> lock(mutex_);
     auto next = std::make_shared<List>();
-    for (const auto& c : *std::atomic_load(&subs_))
-      if (c.get() != core) next->push_back(c);
+    for (const auto& c : *std::atomic_load(&subs_)) {
+      if (c.get() != core)
+        next->push_back(c);
+      else if (c->wants_info())
+        info_subs_.fetch_sub(1, std::memory_order_relaxed);
+    }
     std::atomic_store(&subs_, std::shared_ptr<const List>(std::move(next)));
   }
 
   /// The publish path: every local subscriber gets the pointer, then DDS if anyone
-  /// outside listens. Allocation-free for inline subscribers.
-  void Publish(const std::shared_ptr<const T>& msg, bool keep_last) {
+  /// outside listens. Allocation-free for inline subscribers. `publisher` names the
+  /// local Publisher in MessageInfo.
+  void Publish(const std::shared_ptr<const T>& msg, bool keep_last, const Guid& publisher) {
     published_.fetch_add(1, std::memory_order_relaxed);
-    if (keep_last) std::atomic_store(&last_, msg);
-    DeliverLocal(msg);
+    MessageInfo info;
+    info.publisher_guid = publisher;
+    // The clock is read only when someone will see it: the inline control path stays cheap.
+    if (keep_last || info_subs_.load(std::memory_order_relaxed) > 0)
+      info.source_timestamp_ns = info.reception_timestamp_ns = SystemTimeNow().ns;
+    if (keep_last) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      last_ = msg;
+      last_info_ = info;
+    }
+    DeliverLocal(msg, info);
     DdsWriter* w = writer_raw_.load(std::memory_order_acquire);
     if (w != nullptr && w->remote_readers() > 0) {
       if (w->Write(msg.get()))
@@ -226,6 +268,8 @@ class TopicEntry final : public TopicEntryBase {
         write_failures_.fetch_add(1, std::memory_order_relaxed);
     }
   }
+
+  DdsParticipant* dds() const { return dds_; }
 
   std::size_t local_subscriptions() const override { return std::atomic_load(&subs_)->size(); }
   int remote_readers() const override {
@@ -244,15 +288,17 @@ class TopicEntry final : public TopicEntryBase {
   static eprosima::fastdds::dds::TopicDataType* NewType() {
     return new typename MessageTraits<T>::PubSubType();
   }
-  void DeliverLocal(const std::shared_ptr<const T>& msg) {
+  void DeliverLocal(const std::shared_ptr<const T>& msg, const MessageInfo& info) {
     const std::shared_ptr<const List> subs = std::atomic_load(&subs_);
-    for (const auto& s : *subs) s->Deliver(msg);
+    for (const auto& s : *subs) s->Deliver(msg, info);
   }
 
   DdsParticipant* dds_;
   mutable std::mutex mutex_;
   std::shared_ptr<const List> subs_;
-  std::shared_ptr<const T> last_;
+  std::shared_ptr<const T> last_;   // the latched sample (guarded by mutex_)
+  MessageInfo last_info_;
+  std::atomic<int> info_subs_{0};   // subscriptions that take MessageInfo
   std::unique_ptr<DdsWriter> writer_;
   std::atomic<DdsWriter*> writer_raw_{nullptr};
   std::unique_ptr<DdsReader> reader_;
@@ -264,11 +310,11 @@ template <class T>
 class Publisher {
  public:
   Publisher(TopicEntry<T>* topic, QosProfile qos, std::size_t pool_size)
-      : topic_(topic), qos_(qos), pool_(pool_size) {}
+      : topic_(topic), qos_(qos), pool_(pool_size), guid_(NewLocalPublisherGuid(topic->dds())) {}
 
   /// Zero-copy in the process: subscribers receive this very pointer.
   void Publish(std::shared_ptr<const T> msg) {
-    topic_->Publish(msg, qos_.durability == Durability::kTransientLocal);
+    topic_->Publish(msg, qos_.durability == Durability::kTransientLocal, guid_);
   }
   /// Copies `msg` into a new shared message first.
   void Publish(const T& msg) { Publish(std::make_shared<const T>(msg)); }
@@ -279,6 +325,8 @@ class Publisher {
 
   const std::string& topic() const { return topic_->name(); }
   const QosProfile& qos() const { return qos_; }
+  /// What in-process subscribers see as MessageInfo::publisher_guid.
+  const Guid& guid() const { return guid_; }
   std::size_t local_subscriptions() const { return topic_->local_subscriptions(); }
   int remote_readers() const { return topic_->remote_readers(); }
   TopicCounters counters() const { return topic_->counters(); }
@@ -287,6 +335,7 @@ class Publisher {
   TopicEntry<T>* topic_;
   QosProfile qos_;
   MessagePool<T> pool_;
+  Guid guid_;
 };
 
 /// A component's subscription; destroying it stops deliveries.
