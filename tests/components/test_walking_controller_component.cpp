@@ -78,6 +78,7 @@ class WalkingControllerComponentTest : public ::testing::Test {
     p.header().stamp(r.header().stamp());
     p.header().frame_id("stance_foot");
     p.request_seq(r.seq());
+    p.map_stamp(r.header().stamp());
     p.status(0);
     const std::uint8_t swing = r.stance().side() == 0 ? 1 : 0;
     const double w = swing == 0 ? 0.2 : -0.2;  // the swing foot lands beside the stance foot
@@ -135,11 +136,11 @@ TEST_F(WalkingControllerComponentTest, PlanWithNanStepIsRefused) {
   auto p = PlanFor(r);
   p.steps()[1].pose().position().y(kNaN);
   SendPlan(p);
-  EXPECT_TRUE(log_->Contains("step 1 has NaN")) << log_->All();
+  EXPECT_TRUE(log_->Contains("step 1 has a non-finite pose")) << log_->All();
   auto q = PlanFor(r);
   q.steps()[0].pose().orientation().x(0.9);  // not a unit quaternion
   SendPlan(q);
-  EXPECT_TRUE(log_->Contains("step 0 has NaN")) << log_->All();
+  EXPECT_TRUE(log_->Contains("step 0 quaternion has norm")) << log_->All();
   auto s = PlanFor(r);
   s.steps()[0].side(5);
   SendPlan(s);
@@ -174,7 +175,7 @@ TEST_F(WalkingControllerComponentTest, EmptyOrRejectedPlanIsNotWalked) {
   auto empty = PlanFor(r);
   empty.steps().clear();  // "OK" with nothing in it
   SendPlan(empty);
-  EXPECT_TRUE(log_->Contains("0 steps")) << log_->All();
+  EXPECT_TRUE(log_->Contains("status OK with no steps")) << log_->All();
   auto rejected = PlanFor(r);
   rejected.status(2);
   rejected.reason("no terrain map yet");
@@ -195,12 +196,103 @@ TEST_F(WalkingControllerComponentTest, UnreachableStepIsRefused) {
   ExpectStillStanding();
 }
 
-TEST_F(WalkingControllerComponentTest, PlanForUnknownRequestIsRefusedByTheController) {
+TEST_F(WalkingControllerComponentTest, PlanForUnknownRequestIsRefused) {
   const auto r = WaitForRequest();
   auto p = PlanFor(r);
   p.request_seq(r.seq() + 100);
   SendPlan(p);
-  EXPECT_TRUE(log_->Contains("unknown request_seq")) << log_->All();
+  EXPECT_TRUE(log_->Contains("which was never made")) << log_->All();
+  ExpectStillStanding();
+}
+
+// --- Plans only from the planner that was asked, in order, fresh (issue 9) ---------------
+
+// A second writer on the plan topic replays the live request with a higher revision and a
+// landing 15 cm off: refused, counted, said; the robot keeps the first planner's plan.
+TEST_F(WalkingControllerComponentTest, SecondPlanWriterReplayingTheLiveRequestIsRefused) {
+  const auto r = WaitForRequest();
+  SendPlan(PlanFor(r));
+  auto& intruder = g_.Pub<footfall::msg::FootstepPlan>("/planning/footsteps", QosProfile::Reliable(4));
+  auto forged = PlanFor(r);
+  forged.revision(1);
+  forged.steps()[0].pose().position().x(forged.steps()[0].pose().position().x() + 0.15);
+  g_.Publish(intruder, forged);
+  g_.Spin();
+  Run(50);
+  ASSERT_FALSE(status_->empty());
+  const auto& st = status_->back();
+  EXPECT_EQ(st.plans_accepted(), 1u) << log_->All();
+  EXPECT_EQ(st.foreign_plans(), 1u);
+  EXPECT_GE(st.plans_rejected(), 1u);
+  EXPECT_NE(st.last_rejection().find("second planner"), std::string::npos) << st.last_rejection();
+  EXPECT_TRUE(log_->Contains("a second writer publishes plans")) << log_->All();
+  EXPECT_FALSE(st.planner_writer().empty());
+}
+
+TEST_F(WalkingControllerComponentTest, DuplicateAndOlderRevisionsAreIgnored) {
+  const auto r = WaitForRequest();
+  auto p = PlanFor(r);
+  p.revision(2);
+  SendPlan(p);
+  SendPlan(p);  // duplicate
+  auto older = PlanFor(r);
+  older.revision(1);  // out of order
+  SendPlan(older);
+  Run(20);
+  ASSERT_FALSE(status_->empty());
+  EXPECT_EQ(status_->back().plans_accepted(), 1u) << log_->All();
+  EXPECT_EQ(status_->back().plans_ignored(), 2u);
+  EXPECT_EQ(status_->back().plans_rejected(), 0u);
+}
+
+// An invalid plan sent right after each valid one must not push the valid one out of the
+// mailbox: both are taken in order, the valid one walked, the invalid one refused.
+TEST_F(WalkingControllerComponentTest, InvalidPlanRightAfterAValidOneDoesNotPushItOut) {
+  const auto r = WaitForRequest();
+  auto bad = PlanFor(r);
+  bad.revision(1);
+  bad.steps()[0].pose().position().x(5.0);  // out of reach
+  g_.Publish(*plan_pub_, PlanFor(r));
+  g_.Publish(*plan_pub_, bad);
+  g_.Spin();  // both are in the mailbox before a tick reads it
+  Run(50);
+  ASSERT_FALSE(status_->empty());
+  EXPECT_EQ(status_->back().plans_accepted(), 1u) << log_->All();
+  EXPECT_EQ(status_->back().plans_rejected(), 1u) << log_->All();
+  EXPECT_EQ(status_->back().state_name(), "walking");
+}
+
+TEST_F(WalkingControllerComponentTest, StaleStampIsRefused) {
+  const auto r = WaitForRequest();
+  Run(5000);  // 10 s later
+  const auto r2 = requests_->back();
+  auto p = PlanFor(r2);
+  p.header().stamp(r.header().stamp());  // stamped 10 s ago
+  SendPlan(p);
+  EXPECT_TRUE(log_->Contains("stale plan")) << log_->All();
+  ASSERT_FALSE(status_->empty());
+  EXPECT_EQ(status_->back().plans_accepted(), 0u);
+  EXPECT_GE(status_->back().plans_rejected(), 1u);
+}
+
+// A 180 degree roll (x = 1, w = 0) is a unit quaternion, so it passed; roll and pitch
+// were dropped without a word. A foot may only turn about the stance sole's normal.
+TEST_F(WalkingControllerComponentTest, StepRotationThatIsNotAYawIsRefused) {
+  const auto r = WaitForRequest();
+  auto p = PlanFor(r);
+  p.steps()[0].pose().orientation().x(1.0);
+  p.steps()[0].pose().orientation().w(0.0);
+  SendPlan(p);
+  EXPECT_TRUE(log_->Contains("step 0 is tilted 3.142 rad")) << log_->All();
+  ExpectStillStanding();
+}
+
+TEST_F(WalkingControllerComponentTest, TooManyStepsAreRefusedWithTheirCount) {
+  const auto r = WaitForRequest();
+  auto p = PlanFor(r);
+  while (p.steps().size() < 9) p.steps().push_back(p.steps().back());
+  SendPlan(p);
+  EXPECT_TRUE(log_->Contains("9 steps (at most 8)")) << log_->All();
   ExpectStillStanding();
 }
 
@@ -298,6 +390,30 @@ TEST_F(WalkingControllerComponentTest, WalkCommandWithNanIsRefused) {
   for (const auto& q : requests_->messages) EXPECT_TRUE(std::isfinite(q->command().x())) << "request " << q->seq();
 }
 
+// A state in another frame, or one stamped before the last, is no tick to run: it is
+// answered with a hold of the last targets, counted and said.
+TEST_F(WalkingControllerComponentTest, RobotStateInWrongFrameOrFromThePastIsHeld) {
+  Run(50);
+  const auto good = states_->back();
+  const std::uint64_t applied = robot_->commands_applied();
+  for (int c = 0; c < 2; ++c) {
+    footfall::msg::RobotState s = good;
+    if (c == 0) s.header().frame_id("world");
+    if (c == 1) s.header().stamp(mc::ToTimeMsg(mc::FromTimeMsg(good.header().stamp()) - 0.5));
+    commands_->clear();
+    g_.Publish(*state_pub_, s);
+    g_.Spin();
+    ASSERT_EQ(commands_->size(), 1u) << "case " << c;
+    EXPECT_EQ(commands_->back().mode(), 0) << "case " << c;
+    EXPECT_TRUE(AllFinite(commands_->back()));
+  }
+  EXPECT_TRUE(log_->Contains("frame is not 'pelvis'")) << log_->All();
+  EXPECT_EQ(robot_->commands_applied(), applied + 2);
+  modes_.clear();
+  Run(5);
+  for (int m : modes_) EXPECT_EQ(m, 1);
+}
+
 TEST_F(WalkingControllerComponentTest, NanStateBeforeAnyGoodStateIsAnsweredWithHold) {
   footfall::msg::RobotState s;
   s.tick(1);
@@ -354,6 +470,56 @@ TEST(WalkingControllerParameters, StabiliserGainsInRangeBuildAControllerThatStan
   }
   ASSERT_FALSE(status.empty());
   EXPECT_EQ(status.back().state_name(), "standing");
+}
+
+}  // namespace
+}  // namespace footfall::components_test
+
+namespace footfall::components_test {
+namespace {
+
+// Plans stop coming: the controller says so once, on its status and in the log, stands,
+// and walks on by itself when plans come again.
+TEST(WalkingControllerPlannerLoss, IsReportedAndClearedWhenPlansComeAgain) {
+  Graph g;
+  auto* robot = dynamic_cast<sim::RobotComponent*>(&g.Add("footfall::sim::RobotComponent", "robot"));
+  ASSERT_NE(robot, nullptr);
+  auto& controller = g.Add("footfall::control::WalkingControllerComponent", "walking_controller",
+                           {{"walk_speed", 0.3}, {"start_after_s", 0.3}, {"planner_timeout_s", 0.5}});
+  LogCapture log(controller.logger());
+  auto& plans = g.Pub<footfall::msg::FootstepPlan>("/planning/footsteps", QosProfile::Reliable(4));
+  auto& status = g.Capture<footfall::msg::ControllerStatus>("/controller/status", QosProfile::Reliable(64));
+  auto& requests = g.Capture<footfall::msg::FootstepRequest>("/planning/request", QosProfile::Reliable(64));
+  g.Start();
+  auto run = [&](int n) {
+    for (int i = 0; i < n; ++i) {
+      robot->StepOnce();
+      g.Spin();
+    }
+  };
+  run(750);  // 1.5 s: requests since 0.3 s, none answered
+  ASSERT_FALSE(status.empty());
+  EXPECT_TRUE(status.back().planner_lost());
+  EXPECT_EQ(status.back().planner_lost_count(), 1u);
+  EXPECT_TRUE(log.Contains("planner lost")) << log.All();
+  EXPECT_EQ(status.back().state_name(), "standing");
+  ASSERT_FALSE(requests.empty());
+  const auto& r = requests.back();
+  footfall::msg::FootstepPlan p;
+  p.header().stamp(r.header().stamp());
+  p.header().frame_id("stance_foot");
+  p.request_seq(r.seq());
+  p.map_stamp(r.header().stamp());
+  const std::uint8_t swing = r.stance().side() == 0 ? 1 : 0;
+  p.steps().push_back(Step(swing, 0.05, swing == 0 ? 0.2 : -0.2));
+  p.steps().push_back(Step(r.stance().side(), 0.10, 0.0));
+  g.Publish(plans, p);
+  g.Spin();
+  run(50);
+  EXPECT_FALSE(status.back().planner_lost()) << log.All();
+  EXPECT_EQ(status.back().plans_accepted(), 1u);
+  EXPECT_TRUE(log.Contains("planner back")) << log.All();
+  EXPECT_EQ(status.back().state_name(), "walking");
 }
 
 }  // namespace

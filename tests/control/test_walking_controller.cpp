@@ -327,6 +327,81 @@ TEST(WalkingController, LateAnswerDropsTheStepsAlreadyLanded) {
   EXPECT_EQ(loop.not_ok, 0);
 }
 
+// The same late answer, but its landed step 0 is 15 cm from where that foot came down:
+// the later steps were planned from a foothold the robot is not on, so the plan is refused
+// whole, with the reason (issue: a plan whose only bad step had landed made the robot fall).
+TEST(WalkingController, LateAnswerWhoseLandedStepDisagreesIsRefused) {
+  Loop loop;
+  loop.RunUntil(1.0);
+  ASSERT_TRUE(loop.controller.SetPlan(StraightWalk(6, 0.21), loop.t));
+  FootstepRequestInfo req;
+  bool asked = false;
+  loop.RunUntil(5.0, [&](double t) {
+    if (!asked && loop.controller.FootstepRequestNeeded(t) && loop.controller.signals().completed_steps == 1) {
+      req = loop.controller.MakeFootstepRequest(t);
+      asked = true;
+    }
+  });
+  ASSERT_TRUE(asked);
+  ASSERT_GE(loop.controller.buffer().completed_steps(), 2);
+  const int buffered = loop.controller.buffer().size();
+  Footstep steps[4];
+  Side side = Side::kRight;
+  for (int i = 0; i < 4; ++i) {
+    steps[i].side = side;
+    steps[i].pose.position = Eigen::Vector3d(0.21 * (i + 1), side == Side::kRight ? -0.2 : 0.0, 0.0);
+    side = Other(side);
+  }
+  steps[0].pose.position.x() += 0.15;
+  const ChangeResult r = loop.controller.SetPlanFromRequest(req.seq, steps, 4, loop.t);
+  EXPECT_FALSE(r);
+  EXPECT_NE(std::string(r.reason).find("has landed, but 0.150 m"), std::string::npos) << r.reason;
+  EXPECT_EQ(loop.controller.buffer().size(), buffered) << "a refused plan must leave the buffer as it was";
+  // Where it really landed, the same plan is taken.
+  steps[0].pose.position.x() -= 0.15;
+  EXPECT_TRUE(loop.controller.SetPlanFromRequest(req.seq, steps, 4, loop.t));
+  EXPECT_EQ(loop.not_ok, 0);
+}
+
+// No plan accepted for planner_timeout_s after a request: the planner is lost, walking ends
+// after the swinging step, and the next accepted plan clears it.
+TEST(WalkingController, PlannerLostStopsWalkingAndAPlanClearsIt) {
+  WalkingControllerOptions o = Loop::Options();
+  o.planner_timeout_s = 0.5;
+  Loop loop(o);
+  loop.RunUntil(1.0);
+  ASSERT_TRUE(loop.controller.SetPlan(StraightWalk(12, 0.2), loop.t));
+  loop.controller.SetWalkCommand(Eigen::Vector3d(0.3, 0, 0));
+  double lost_at = -1;
+  int steps_at_loss = -1;
+  loop.RunUntil(6.0, [&](double t) {
+    if (loop.controller.FootstepRequestNeeded(t)) loop.controller.MakeFootstepRequest(t);  // never answered
+    if (lost_at < 0 && loop.controller.planner_lost()) {
+      lost_at = t;
+      steps_at_loss = loop.controller.buffer().completed_steps();
+    }
+  });
+  ASSERT_GT(lost_at, 0.0) << "the planner was never declared lost";
+  EXPECT_LE(loop.controller.buffer().completed_steps(), steps_at_loss + 1) << "walked on after the loss";
+  EXPECT_TRUE(loop.controller.buffer().empty());
+  EXPECT_EQ(loop.controller.buffer().PhaseAt(loop.t), GaitPhase::kStanding);
+  EXPECT_LT(loop.controller.buffer().completed_steps(), 12);
+  // A plan for the newest request brings it back.
+  FootstepRequestInfo req;
+  loop.RunUntil(7.0, [&](double t) {
+    if (loop.controller.FootstepRequestNeeded(t)) req = loop.controller.MakeFootstepRequest(t);
+  });
+  ASSERT_GT(req.seq, 0u);
+  Footstep steps[2];
+  steps[0].side = Other(req.stance.side);
+  steps[0].pose.position = Eigen::Vector3d(0.1, req.stance.side == Side::kLeft ? -0.2 : 0.2, 0.0);
+  steps[1].side = req.stance.side;
+  steps[1].pose.position = Eigen::Vector3d(0.2, 0.0, 0.0);
+  ASSERT_TRUE(loop.controller.SetPlanFromRequest(req.seq, steps, 2, loop.t));
+  EXPECT_FALSE(loop.controller.planner_lost());
+  EXPECT_EQ(loop.not_ok, 0);
+}
+
 TEST(WalkingController, TickDoesNotAllocate) {
   Loop loop;
   loop.RunUntil(0.5);

@@ -8,3 +8,9 @@ footfall_add_gtest(NAME test_system_two_host_graph SOURCES test_two_host_graph.c
 target_include_directories(test_system_two_host_graph PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime/fixtures)
 add_dependencies(test_system_two_host_graph footfall footfall_sim_components footfall_mapping_components
                  footfall_planning_components footfall_control_components)
+
+# The motion host stays safe: the vision host killed, the link cut (two network namespaces).
+footfall_add_gtest(NAME test_system_two_host_faults SOURCES test_two_host_faults.cpp LIBS footfall_scenario_runner TIMEOUT 300)
+target_include_directories(test_system_two_host_faults PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime/fixtures)
+add_dependencies(test_system_two_host_faults footfall footfall_sim_components footfall_mapping_components
+                 footfall_planning_components footfall_control_components)

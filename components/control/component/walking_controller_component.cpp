@@ -9,8 +9,10 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <mutex>
 
+#include "footfall/control/plan_gate.hpp"
 #include "footfall/control/walking_controller.hpp"
 #include "footfall/msg_conversion/geometry.hpp"
 #include "footfall/runtime/component_registry.hpp"
@@ -69,6 +71,21 @@ class WalkingControllerComponent : public runtime::Component {
                                     ? Side::kLeft
                                     : Side::kRight;
     o.planner_timeout_s = declare_parameter<double>("planner_timeout_s", o.planner_timeout_s, {"stop after a request unanswered this long, s", 0.0, 60.0});
+    PlanGateOptions g;
+    g.max_plan_age_s = declare_parameter<double>("max_plan_age_s", g.max_plan_age_s, {"plans stamped longer ago are stale, s", 0.01, 10.0});
+    g.max_future_s = declare_parameter<double>("max_plan_future_s", g.max_future_s,
+                                               {"plans stamped further ahead mean the clocks disagree, s", 0.0, 1.0});
+    g.max_map_age_s = declare_parameter<double>("max_map_age_s", g.max_map_age_s, {"plans built on older maps are refused, s", 0.01, 10.0});
+    g.rebind_after_s = declare_parameter<double>("planner_rebind_after_s", g.rebind_after_s,
+                                                 {"another plan writer may take over after the planner was silent this long, s", 0.05, 60.0});
+    gate_ = std::make_unique<PlanGate>(g);
+    max_clock_offset_s_ = declare_parameter<double>(
+        "max_clock_offset_s", 0.05, {"on wall time, plans from a host whose clock is further off are refused, s", 1e-4, 10.0});
+    on_sim_time_ = context().sim_clock() != nullptr;
+    max_step_tilt_rad_ = declare_parameter<double>("max_step_tilt_rad", 0.05,
+                                                   {"a step's rotation must be a yaw about the stance sole's normal within this, rad", 1e-4, 0.5});
+    o.max_landed_mismatch_m = declare_parameter<double>(
+        "max_landed_mismatch_m", o.max_landed_mismatch_m, {"a landed plan step this far from where the foot stands refuses the plan, m", 0.005, 0.5});
     walk_speed_ = declare_parameter<double>("walk_speed", 0.3, {"commanded forward speed, m/s", -0.5, 1.0});
     hold_heading_ = declare_parameter<bool>("hold_heading", true);
     start_after_s_ = declare_parameter<double>("start_after_s", 1.5, {"stand this long before walking, s", 0.0, 60.0});
@@ -86,7 +103,12 @@ class WalkingControllerComponent : public runtime::Component {
         [this](const std::shared_ptr<const footfall::msg::RobotState>& s) { OnState(*s); }, {runtime::Delivery::kInline});
     plan_sub_ = create_subscription<footfall::msg::FootstepPlan>(
         "/planning/footsteps", QosProfile::Reliable(4),
-        [this](const std::shared_ptr<const footfall::msg::FootstepPlan>& p) { OnPlan(*p); });
+        [this](const std::shared_ptr<const footfall::msg::FootstepPlan>& p, const runtime::MessageInfo& info) {
+          WriterId w;
+          w.bytes = info.publisher_guid;
+          if (info.from_dds) NoteClockOffset(info);
+          OnPlan(*p, w);
+        });
     // Loop health for ControllerStatus, gathered once a second off the control path: this
     // tick's compute time, and the lateness and misses of the loop that drives it (the
     // robot's, when it runs in this process).
@@ -99,39 +121,90 @@ class WalkingControllerComponent : public runtime::Component {
   const WalkingController& controller() const { return *controller_; }
 
  private:
-  // A plan converted off the control thread, handed over through the mailbox.
+  // A plan converted and checked off the control thread, handed over through the mailbox.
   struct PendingPlan {
-    bool full = false;
     std::uint32_t seq = 0, revision = 0;
     int n = 0;
     std::array<Footstep, 8> steps{};
   };
+  static constexpr int kMailboxSlots = 4;
 
-  void OnPlan(const footfall::msg::FootstepPlan& p) {
+  // Refuses what the controller must never act on, before it can take a mailbox slot: a
+  // plan that fails here cannot push a good one out. Every refusal is counted and said.
+  void OnPlan(const footfall::msg::FootstepPlan& p, const WriterId& writer) {
+    auto refuse = [&](const std::string& why) {
+      plans_refused_.fetch_add(1, std::memory_order_relaxed);
+      if (plan_log_.Allow(state_time_.load(std::memory_order_acquire)))
+        logger()->warn("plan for request {} rev {} refused: {} ({} refused so far)", p.request_seq(), p.revision(), why,
+                       plans_refused_.load());
+      std::lock_guard<std::mutex> lock(reason_mutex_);
+      last_refusal_ = why;
+    };
+    PlanHeader h;
+    h.request_seq = p.request_seq();
+    h.revision = p.revision();
+    h.ok = p.status() == 0;
+    h.writer = writer;
+    h.stamp_s = mc::FromTimeMsg(p.header().stamp());
+    h.map_stamp_s = mc::FromTimeMsg(p.map_stamp());
+    // On wall time, stamps of two hosts compare only with synchronised clocks.
+    if (!on_sim_time_) {
+      const double off = ClockOffset();
+      if (std::isfinite(off) && std::abs(off) > max_clock_offset_s_)
+        return refuse(fmt::format("the planner's clock is {:.3f} s off this host's (limit {:.3f} s): sync the two hosts "
+                                  "(chrony or PTP, docs/running_graphs.md)",
+                                  off, max_clock_offset_s_));
+    }
+    GateResult g;
+    {
+      std::lock_guard<std::mutex> lock(mailbox_mutex_);
+      gate_->NoteRequest(newest_request_.load(std::memory_order_acquire));
+      g = gate_->Admit(h, state_time_.load(std::memory_order_acquire));
+    }
+    if (g.first_bind || g.rebound) {
+      char id[48];
+      logger()->info("planner {}: writer {} answers request {}", g.first_bind ? "bound" : "changed (the old one was silent)",
+                     writer.Format(id), p.request_seq());
+    }
+    if (g.verdict == GateResult::kIgnore) {
+      plans_ignored_.fetch_add(1, std::memory_order_relaxed);
+      logger()->debug("plan ignored: {}", g.why.reason);
+      return;
+    }
+    if (g.verdict == GateResult::kRefuse) {
+      if (g.foreign && gate_->foreign_plans() == 1)
+        logger()->error("a second writer publishes plans on {}: configuration error, its plans are refused", plan_sub_->topic());
+      return refuse(g.why.reason);
+    }
     if (p.status() != 0) {
       ++plans_failed_;
       logger()->warn("plan for request {} not usable: {} ({})", p.request_seq(),
                      p.status() == 1 ? "no feasible plan" : "rejected", p.reason());
       return;
     }
-    if (p.header().frame_id() != "stance_foot" || p.steps().empty() || p.steps().size() > 8) {
-      ++plans_failed_;
-      logger()->warn("plan for request {} refused: frame '{}', {} steps", p.request_seq(), p.header().frame_id(), p.steps().size());
-      return;
-    }
+    if (p.header().frame_id() != "stance_foot")
+      return refuse(fmt::format("frame '{}' (stance_foot expected)", p.header().frame_id()));
+    if (p.steps().empty()) return refuse("status OK with no steps");
+    if (p.steps().size() > 8) return refuse(fmt::format("{} steps (at most 8)", p.steps().size()));
     PendingPlan pending;
-    pending.full = true;
     pending.seq = p.request_seq();
     pending.revision = p.revision();
     pending.n = static_cast<int>(p.steps().size());
     for (int i = 0; i < pending.n; ++i) {
       const auto& s = p.steps()[static_cast<std::size_t>(i)];
-      if (!mc::IsValid(s.pose()) || s.side() > 1 || !std::isfinite(s.single_support_s()) || !std::isfinite(s.swing_height())) {
-        ++plans_failed_;
-        logger()->warn("plan for request {} refused: step {} has NaN or a bad side", p.request_seq(), i);
-        return;
-      }
+      const auto& q = s.pose().orientation();
+      const double qn = std::sqrt(q.x() * q.x() + q.y() * q.y() + q.z() * q.z() + q.w() * q.w());
+      if (!mc::IsFinite(s.pose().position()) || !std::isfinite(qn)) return refuse(fmt::format("step {} has a non-finite pose", i));
+      if (std::abs(qn - 1.0) >= 2e-3) return refuse(fmt::format("step {} quaternion has norm {:.4f} (unit expected)", i, qn));
+      if (s.side() > 1) return refuse(fmt::format("step {} side {} (0 left, 1 right)", i, s.side()));
+      if (!std::isfinite(s.single_support_s()) || !std::isfinite(s.double_support_s()) || !std::isfinite(s.swing_height()))
+        return refuse(fmt::format("step {} has a non-finite timing or swing height", i));
       const Eigen::Isometry3d T = mc::FromMsg(s.pose());
+      // Feet are kept level (types.hpp): a step may only turn about the stance sole's normal.
+      const double tilt = std::acos(std::clamp(T.linear()(2, 2), -1.0, 1.0));
+      if (tilt > max_step_tilt_rad_)
+        return refuse(fmt::format("step {} is tilted {:.3f} rad from the stance sole's normal (a yaw within {:.3f} rad expected)", i,
+                                  tilt, max_step_tilt_rad_));
       Footstep& f = pending.steps[static_cast<std::size_t>(i)];
       f.side = s.side() == 0 ? Side::kLeft : Side::kRight;
       f.pose.position = T.translation();
@@ -141,7 +214,38 @@ class WalkingControllerComponent : public runtime::Component {
       f.swing_height = s.swing_height();
     }
     std::lock_guard<std::mutex> lock(mailbox_mutex_);
-    mailbox_ = pending;  // the newest plan wins
+    if (mailbox_count_ == kMailboxSlots) {
+      // The control thread has not taken the oldest: the newer plan supersedes it.
+      mailbox_head_ = (mailbox_head_ + 1) % kMailboxSlots;
+      --mailbox_count_;
+      plans_ignored_.fetch_add(1, std::memory_order_relaxed);
+    }
+    mailbox_[(mailbox_head_ + mailbox_count_) % kMailboxSlots] = pending;
+    ++mailbox_count_;
+  }
+
+  // The planner's host clock against this one, from DDS source timestamps against
+  // reception: reception - source = offset + transport latency, so the smallest over the
+  // last 2 s of plans is the offset plus the smallest latency (tens of us on a LAN).
+  // Staleness checks compare stamps made on two machines; on simulated time /clock is
+  // the one clock and this is only reported, on wall time a large offset stops walking.
+  void NoteClockOffset(const runtime::MessageInfo& info) {
+    if (info.source_timestamp_ns == 0 || info.reception_timestamp_ns == 0) return;
+    const double d = 1e-9 * static_cast<double>(info.reception_timestamp_ns - info.source_timestamp_ns);
+    const double t = 1e-9 * static_cast<double>(info.reception_timestamp_ns);
+    std::lock_guard<std::mutex> lock(offset_mutex_);
+    if (t - offset_window_start_ > 2.0) {
+      offset_s_ = offset_window_min_;
+      offset_window_min_ = d;
+      offset_window_start_ = t;
+    } else {
+      offset_window_min_ = std::min(offset_window_min_, d);
+    }
+    if (!std::isfinite(offset_s_)) offset_s_ = offset_window_min_;
+  }
+  double ClockOffset() {
+    std::lock_guard<std::mutex> lock(offset_mutex_);
+    return offset_s_;
   }
 
   void OnWalk(const footfall::msg::WalkCommand& w) {
@@ -156,8 +260,28 @@ class WalkingControllerComponent : public runtime::Component {
     }
   }
 
+  // A RobotState the controller cannot take (wrong frame, time not moving forward) is
+  // answered with a hold of the last targets: the robot waits for an answer every period.
+  void HoldOn(const footfall::msg::RobotState& s, const char* what) {
+    ++states_refused_;
+    if (states_refused_ == 1 || states_refused_ % 1000 == 0)
+      logger()->warn("RobotState refused: {} ({} so far); holding", what, states_refused_);
+    auto cmd = command_pub_->Borrow();
+    cmd->header().stamp(s.header().stamp());
+    cmd->tick(s.tick());
+    cmd->mode(0);
+    for (int i = 0; i < kNumJoints; ++i) {
+      cmd->position()[static_cast<std::size_t>(i)] = last_position_[static_cast<std::size_t>(i)];
+      cmd->velocity()[static_cast<std::size_t>(i)] = 0.0;
+      cmd->torque()[static_cast<std::size_t>(i)] = 0.0;
+    }
+    command_pub_->Publish(std::move(cmd));
+  }
+
   void OnState(const footfall::msg::RobotState& s) {
     const double t = mc::FromTimeMsg(s.header().stamp());
+    if (s.header().frame_id() != "pelvis") return HoldOn(s, "frame is not 'pelvis'");
+    if (!std::isfinite(t) || (has_last_t_ && t < last_t_)) return HoldOn(s, "stamp is older than the last state's");
     if (has_last_t_ && t - last_t_ > max_state_gap_s_) ++state_gaps_;
     has_last_t_ = true;
     last_t_ = t;
@@ -172,6 +296,7 @@ class WalkingControllerComponent : public runtime::Component {
     in.wrench[0] = ToWrench(s.left_ankle_wrench());
     in.wrench[1] = ToWrench(s.right_ankle_wrench());
 
+    state_time_.store(t, std::memory_order_release);
     ApplyMailbox(t);
     // A NaN or zero IMU quaternion (Tick holds on it) must not become the held heading or
     // the walk command: the last good yaw stands in for it.
@@ -215,24 +340,31 @@ class WalkingControllerComponent : public runtime::Component {
                                                                                      : 1);
     for (int i = 0; i < kNumJoints; ++i) {
       cmd->position()[static_cast<std::size_t>(i)] = out.position[static_cast<std::size_t>(i)];
+      last_position_[static_cast<std::size_t>(i)] = out.position[static_cast<std::size_t>(i)];
       cmd->velocity()[static_cast<std::size_t>(i)] = out.velocity[static_cast<std::size_t>(i)];
       cmd->torque()[static_cast<std::size_t>(i)] = 0.0;
     }
     command_pub_->Publish(std::move(cmd));
 
-    if (controller_->FootstepRequestNeeded(t)) PublishRequest(controller_->MakeFootstepRequest(t), s);
+    ReportPlannerState(t);
+    if (controller_->FootstepRequestNeeded(t)) {
+      const FootstepRequestInfo info = controller_->MakeFootstepRequest(t);
+      newest_request_.store(info.seq, std::memory_order_release);
+      PublishRequest(info, s);
+    }
     if (ticks_ % static_cast<std::uint64_t>(status_every_) == 0) PublishStatus(t, s);
   }
 
   void ApplyMailbox(double t) {
-    PendingPlan plan;
+    std::array<PendingPlan, kMailboxSlots> plans;
+    int n_plans = 0;
     bool stop = false, walk = false;
     Eigen::Vector3d walk_cmd;
     {
       std::unique_lock<std::mutex> lock(mailbox_mutex_, std::try_to_lock);
       if (!lock.owns_lock()) return;  // a plan is being written: take it next tick
-      plan = mailbox_;
-      mailbox_.full = false;
+      for (; mailbox_count_ > 0; --mailbox_count_, mailbox_head_ = (mailbox_head_ + 1) % kMailboxSlots)
+        plans[static_cast<std::size_t>(n_plans++)] = mailbox_[static_cast<std::size_t>(mailbox_head_)];
       stop = stop_requested_;
       stop_requested_ = false;
       walk = walk_command_set_;
@@ -251,9 +383,30 @@ class WalkingControllerComponent : public runtime::Component {
       controller_->RequestStop(t);
       walking_started_ = true;  // do not restart on the timer
     }
-    if (!plan.full) return;
-    const ChangeResult r = controller_->SetPlanFromRequest(plan.seq, plan.steps.data(), plan.n, t);
-    if (!r.accepted) logger()->warn("plan {} rev {} refused: {}", plan.seq, plan.revision, r.reason);
+    // In the order they came: each is checked against the buffer as the one before left it.
+    for (int i = 0; i < n_plans; ++i) {
+      const PendingPlan& plan = plans[static_cast<std::size_t>(i)];
+      const ChangeResult r = controller_->SetPlanFromRequest(plan.seq, plan.steps.data(), plan.n, t);
+      if (r.accepted) continue;
+      if (apply_log_.Allow(t)) logger()->warn("plan {} rev {} refused: {}", plan.seq, plan.revision, r.reason);
+      std::unique_lock<std::mutex> lock(reason_mutex_, std::try_to_lock);
+      if (lock.owns_lock()) last_refusal_ = r.reason;
+    }
+  }
+
+  // One line when the planner is lost and one when it is back (control thread, rare).
+  void ReportPlannerState(double t) {
+    const bool lost = controller_->planner_lost();
+    if (lost == reported_lost_) return;
+    reported_lost_ = lost;
+    if (lost) {
+      planner_lost_count_.fetch_add(1, std::memory_order_relaxed);
+      logger()->warn("planner lost at {:.2f} s: no plan accepted for {:.1f} s since request {}; {}", t,
+                     controller_->options().planner_timeout_s, controller_->newest_request_seq(),
+                     controller_->buffer().empty() ? "standing in double support" : "finishing the swinging step, then standing");
+    } else {
+      logger()->info("planner back at {:.2f} s: a plan was accepted, walking on", t);
+    }
   }
 
   void PublishRequest(const FootstepRequestInfo& info, const footfall::msg::RobotState& s) {
@@ -291,8 +444,38 @@ class WalkingControllerComponent : public runtime::Component {
     st->zmp(mc::ToPointMsg({sig.zmp.x(), sig.zmp.y(), 0.0}));
     st->zmp_ref(mc::ToPointMsg({sig.zmp_ref.x(), sig.zmp_ref.y(), 0.0}));
     st->plans_accepted(controller_->plans_accepted());
-    st->plans_rejected(controller_->plans_rejected());
-    st->last_rejection(controller_->last_rejection());
+    // Every refusal, wherever it was made: by the gate and the checks in OnPlan, or by the
+    // controller against its buffer.
+    st->plans_rejected(controller_->plans_rejected() + static_cast<std::uint32_t>(plans_refused_.load()));
+    st->plans_ignored(static_cast<std::uint32_t>(plans_ignored_.load()));
+    st->plans_failed(static_cast<std::uint32_t>(plans_failed_.load()));
+    {
+      // The control thread never waits here: a refusal being written shows next time.
+      std::unique_lock<std::mutex> lock(reason_mutex_, std::try_to_lock);
+      if (lock.owns_lock()) last_refusal_shown_ = last_refusal_;
+    }
+    st->last_rejection(last_refusal_shown_);
+    st->planner_lost(controller_->planner_lost());
+    st->planner_lost_count(static_cast<std::uint32_t>(planner_lost_count_.load()));
+    {
+      std::unique_lock<std::mutex> lock(mailbox_mutex_, std::try_to_lock);
+      if (lock.owns_lock()) {
+        silence_s_ = gate_->silence_s(t);
+        foreign_plans_ = gate_->foreign_plans();
+        char id[48];
+        if (gate_->bound()) planner_id_ = gate_->planner().Format(id);
+      }
+    }
+    st->planner_silence_s(std::isfinite(silence_s_) ? silence_s_ : -1.0);
+    st->planner_writer(planner_id_);
+    {
+      std::unique_lock<std::mutex> lock(offset_mutex_, std::try_to_lock);
+      if (lock.owns_lock()) offset_shown_ = offset_s_;
+    }
+    st->planner_clock_offset_ms(std::isfinite(offset_shown_) ? offset_shown_ * 1e3 : 0.0);
+    st->foreign_plans(foreign_plans_);
+    st->swing_retargets(controller_->swing_retargets());
+    st->last_swing_retarget_s(controller_->last_swing_retarget_s());
     st->ticks(ticks_);
     // On the inline path a late tick is a late RobotState: the driving loop's misses, or
     // gaps in the state stream when that loop is in another process.
@@ -325,9 +508,39 @@ class WalkingControllerComponent : public runtime::Component {
   double heading_ = 0.0, current_yaw_ = 0.0;  // rad, the held heading and the base's yaw now
   Eigen::Vector3d command_ = Eigen::Vector3d::Zero();  // vx, vy, yaw rate in the held heading
   int status_every_ = 10;
-  std::uint64_t ticks_ = 0, state_gaps_ = 0, plans_failed_ = 0;
-  std::mutex mailbox_mutex_;
-  PendingPlan mailbox_;
+  std::uint64_t ticks_ = 0, state_gaps_ = 0, states_refused_ = 0;
+  std::array<double, kNumJoints> last_position_{};
+  std::atomic<std::uint64_t> plans_failed_{0};
+  // A log line per refusal kind would flood under a bad sender: at most a few a second.
+  struct RateLimit {
+    double last = -1e300;
+    int burst = 0;
+    bool Allow(double t) {
+      if (t - last > 1.0) { last = t; burst = 0; }
+      return ++burst <= 3;
+    }
+  };
+  std::mutex mailbox_mutex_;  // the mailbox and the gate
+  std::unique_ptr<PlanGate> gate_;
+  std::array<PendingPlan, kMailboxSlots> mailbox_{};
+  int mailbox_head_ = 0, mailbox_count_ = 0;
+  std::atomic<double> state_time_{0.0};
+  std::atomic<std::uint32_t> newest_request_{0};
+  std::atomic<std::uint64_t> plans_refused_{0}, plans_ignored_{0}, planner_lost_count_{0};
+  std::mutex reason_mutex_;
+  std::string last_refusal_;
+  std::string last_refusal_shown_;
+  RateLimit plan_log_, apply_log_;  // OnPlan's thread, the control thread
+  bool reported_lost_ = false;
+  double max_step_tilt_rad_ = 0.05;
+  double silence_s_ = -1.0;
+  std::uint32_t foreign_plans_ = 0;
+  std::string planner_id_;
+  std::mutex offset_mutex_;
+  double offset_s_ = std::numeric_limits<double>::quiet_NaN(), offset_window_min_ = std::numeric_limits<double>::infinity();
+  double offset_window_start_ = -1e300, offset_shown_ = std::numeric_limits<double>::quiet_NaN();
+  double max_clock_offset_s_ = 0.05;
+  bool on_sim_time_ = true;
   bool stop_requested_ = false, walk_command_set_ = false;
   Eigen::Vector3d walk_command_ = Eigen::Vector3d::Zero();
   std::shared_ptr<runtime::Publisher<footfall::msg::JointCommand>> command_pub_;

@@ -77,6 +77,10 @@ std::string WalkingControllerOptions::Validate() const {
     s << "WalkingControllerOptions.swing_zmp_gain must be in [0, 0.02] s^2, got " << swing_zmp_gain;
   else if (pelvis_iterations < 0 || pelvis_iterations > 20)
     s << "WalkingControllerOptions.pelvis_iterations must be in [0, 20], got " << pelvis_iterations;
+  else if (!(std::isfinite(max_landed_mismatch_m) && max_landed_mismatch_m > 0.0))
+    s << "WalkingControllerOptions.max_landed_mismatch_m must be > 0, got " << max_landed_mismatch_m;
+  else if (!(std::isfinite(max_landed_mismatch_yaw_rad) && max_landed_mismatch_yaw_rad > 0.0))
+    s << "WalkingControllerOptions.max_landed_mismatch_yaw_rad must be > 0, got " << max_landed_mismatch_yaw_rad;
   else if (!start_position.allFinite())
     s << "WalkingControllerOptions.start_position must be finite";
   return s.str();
@@ -133,6 +137,7 @@ void WalkingController::Initialise(const SensorInput& in, double t) {
   ik_unreachable_ticks_ = bad_input_ticks_ = 0;
   last_plan_time_ = t;
   unanswered_since_ = -1.0;
+  planner_lost_ = false;
   for (int i = 0; i < kNumJoints; ++i) {
     last_.position[i] = in.q[i];
     last_.velocity[i] = 0.0;
@@ -170,11 +175,12 @@ JointTargets WalkingController::Tick(const SensorInput& in, double t) {
   if (machine_.state() == WalkingState::kFault) return Hold(TickStatus::kFault);
   last_tick_time_ = t;
 
-  // The planner went quiet: walk out the swinging step and stop.
-  if (options_.planner_timeout_s > 0.0 && !buffer_.empty() && unanswered_since_ >= 0.0 &&
+  // The planner went quiet (or only sent what was refused): walk out the swinging step and
+  // stop in double support on footholds that were planned; stay lost until a plan is taken.
+  if (options_.planner_timeout_s > 0.0 && unanswered_since_ >= 0.0 &&
       t - unanswered_since_ > options_.planner_timeout_s) {
-    buffer_.Truncate(0, t);
-    unanswered_since_ = -1.0;
+    if (!buffer_.empty()) buffer_.Truncate(0, t);
+    planner_lost_ = true;
   }
 
   // Step Data Buffer: landings, phase, swing start.
@@ -360,6 +366,7 @@ ChangeResult WalkingController::AfterChange(const ChangeResult& r, double t) {
     ++plans_accepted_;
     last_plan_time_ = t;
     unanswered_since_ = -1.0;
+    planner_lost_ = false;
     RetargetSwingIfNeeded(t);
   } else {
     ++plans_rejected_;
@@ -376,6 +383,8 @@ void WalkingController::RetargetSwingIfNeeded(double t) {
   if ((s.pose.position - cur.position).norm() > 1e-12 || std::abs(s.pose.yaw - cur.yaw) > 1e-12 ||
       !same(s.swing_height, swing_.swing_height()) || !same(s.terrain_max_z, swing_.terrain_max_z())) {
     swing_.Retarget(s.pose, s.swing_height, s.terrain_max_z, std::max(t, last_tick_time_));
+    ++swing_retargets_;
+    last_swing_retarget_s_ = std::max(t, last_tick_time_);
   }
 }
 
@@ -406,6 +415,23 @@ ChangeResult WalkingController::SetPlanFromRequest(std::uint32_t request_seq, co
   if (count > StepDataBuffer::kCapacity)
     return AfterChange(ChangeResult::Refuse("plan has %d steps; the buffer holds 0 to %d", count,
                                             StepDataBuffer::kCapacity), t);
+  // The steps that landed since the request are not applied, but the rest of the plan
+  // stands on them: each foot's last landed plan step must be where that foot now stands.
+  for (int i = 0; i < first; ++i) {
+    bool last_of_side = true;
+    for (int j = i + 1; j < first; ++j) last_of_side &= steps_rel[j].side != steps_rel[i].side;
+    if (!last_of_side) continue;
+    const FootPose planned = Compose(rec->stance, steps_rel[i].pose);
+    const FootPose& stands = buffer_.foot(steps_rel[i].side);
+    const double d = (planned.position - stands.position).head<2>().norm();
+    const double dyaw = std::abs(std::remainder(planned.yaw - stands.yaw, 2.0 * M_PI));
+    if (!(d <= options_.max_landed_mismatch_m && dyaw <= options_.max_landed_mismatch_yaw_rad))
+      return AfterChange(ChangeResult::Refuse("plan for request %u: its step %d (%s) has landed, but %.3f m and %.2f rad from "
+                                              "where that foot stands (limits %.3f m, %.2f rad): the later steps stand on it",
+                                              request_seq, i, Name(steps_rel[i].side), d, dyaw,
+                                              options_.max_landed_mismatch_m, options_.max_landed_mismatch_yaw_rad),
+                         t);
+  }
   std::array<Footstep, StepDataBuffer::kCapacity> world;
   for (int i = first; i < count; ++i) {
     Footstep& w = world[i - first];

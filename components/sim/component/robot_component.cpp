@@ -57,6 +57,7 @@ RobotComponent::RobotComponent(const runtime::ComponentOptions& options) : Compo
   sim.noise.seed = scenario.seed + static_cast<std::uint64_t>(trial);
   robot_ = std::make_unique<SimRobot>(scenario, sim);
   judge_ = std::make_unique<Judge>(scenario);
+  event_times_.reserve(16);
   world_every_ = std::max(1, static_cast<int>(std::lround(1.0 / (world_rate * kControlPeriod))));
 
   if (realtime_ == false && context().sim_clock() == nullptr)
@@ -126,8 +127,17 @@ void RobotComponent::OnStatus(const std::shared_ptr<const ControllerStatus>& s) 
     if (++bad_status_ % 50 == 1) logger()->warn("ControllerStatus with a NaN or unknown phase refused ({} so far)", bad_status_);
     return;
   }
+  // The status drives gait-triggered events: one from the future or older than the one
+  // held (another run's controller, a replay) must not move them.
+  const double stamp = mc::FromTimeMsg(s->header().stamp());
+  if (!std::isfinite(stamp) || stamp > robot_->time() + 0.05 || (has_status_ && stamp < status_stamp_)) {
+    if (++bad_status_ % 50 == 1)
+      logger()->warn("ControllerStatus stamped {:.3f} s at robot time {:.3f} s refused (future, or older than the last; {} so far)",
+                     stamp, robot_->time(), bad_status_);
+    return;
+  }
   status_ = *s;
-  status_stamp_ = mc::FromTimeMsg(s->header().stamp());
+  status_stamp_ = stamp;
   has_status_ = true;
 }
 
@@ -150,6 +160,9 @@ void RobotComponent::StepOnce() {
     c->clock(mc::ToTimeMsg(robot_->time()));
     clock_pub_->Publish(std::move(c));
   }
+  touchdowns_.Update(robot_->time(), robot_->truth(), robot_->contacts());
+  if (static_cast<std::size_t>(robot_->events_fired()) > event_times_.size())
+    event_times_.push_back(robot_->time());  // reserved: no allocation for the first 16
   const Outcome before = judge_->verdict().outcome;
   const Verdict& v = judge_->Update(robot_->time(), robot_->truth(), robot_->contacts(), &robot_->boxes());
   if (v.outcome != before) {  // the verdict is sticky: this logs once

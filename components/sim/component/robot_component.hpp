@@ -17,6 +17,7 @@
 #include "footfall/runtime/component.hpp"
 #include "footfall/sim/judge.hpp"
 #include "footfall/sim/sim_robot.hpp"
+#include "footfall/sim/touchdown_recorder.hpp"
 
 namespace footfall::sim {
 
@@ -37,6 +38,11 @@ class RobotComponent : public runtime::Component {
   std::uint64_t commands_rejected() const { return rejected_; }
   std::uint64_t commands_stale() const { return stale_; }
   std::uint64_t commands_applied() const { return applied_; }
+  /// Executed footsteps from the truth, recorded every period (the report's steps). Read
+  /// it from the thread that steps the robot, or after the robot's loop has stopped.
+  const TouchdownRecorder& touchdowns() const { return touchdowns_; }
+  /// Simulated time at which each scripted event fired, s (same reading rule).
+  const std::vector<double>& event_times() const { return event_times_; }
 
  private:
   void OnCommand(const std::shared_ptr<const footfall::msg::JointCommand>& cmd);
@@ -46,6 +52,8 @@ class RobotComponent : public runtime::Component {
 
   std::unique_ptr<SimRobot> robot_;
   std::unique_ptr<Judge> judge_;
+  TouchdownRecorder touchdowns_;
+  std::vector<double> event_times_;
   bool realtime_ = false;
   int world_every_ = 5;      // publish WorldState every N control periods
   int max_command_age_ = 5;  // ticks

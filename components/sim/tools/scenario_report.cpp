@@ -154,8 +154,14 @@ std::string ScenarioReportJson(const std::vector<ScenarioRunResult>& runs) {
                          {"mean_speed_mps", r.mean_speed_mps},
                          {"steps", r.steps},
                          {"replans", r.replans},
+                         {"revisions_per_step", r.steps > 0 ? static_cast<double>(r.replans) / r.steps : 0.0},
                          {"plans", r.plans},
                          {"plans_failed", r.plans_failed},
+                         {"plans_refused_by_controller", r.plans_refused},
+                         {"plans_ignored_by_controller", r.plans_ignored},
+                         {"swing_retargets", r.swing_retargets},
+                         {"planner_lost_at_end", r.planner_lost},
+                         {"mode", r.mode},
                          {"sim_time_s", r.sim_time_s},
                          {"wall_time_s", r.wall_time_s},
                          {"zmp_rms_m", {std::sqrt(zx / n), std::sqrt(zy / n)}}});
@@ -163,10 +169,22 @@ std::string ScenarioReportJson(const std::vector<ScenarioRunResult>& runs) {
   j["latency_ms"] = {{"mapping", Stats(Concat(runs, &ScenarioRunResult::mapping_us, 1e-3))},
                      {"planning", Stats(Concat(runs, &ScenarioRunResult::planning_us, 1e-3))},
                      {"footstep_update", Stats(Concat(runs, &ScenarioRunResult::footstep_update_ms, 1.0))},
-                     {"terrain_change_to_swing", Stats(Concat(runs, &ScenarioRunResult::terrain_change_to_swing_ms, 1.0))}};
+                     {"terrain_change_to_swing", Stats(Concat(runs, &ScenarioRunResult::terrain_change_to_swing_ms, 1.0))},
+                     {"terrain_change_to_regenerated_swing",
+                      Stats(Concat(runs, &ScenarioRunResult::terrain_change_to_retarget_ms, 1.0))}};
+  std::vector<double> rps;
+  for (const auto& r : runs) rps.push_back(r.steps > 0 ? static_cast<double>(r.replans) / r.steps : 0.0);
+  j["revisions_per_step"] = Stats(rps);
+  if (!runs.empty()) {
+    j["mode"] = runs.front().mode;
+    nlohmann::json a = nlohmann::json::object();
+    for (const auto& g : runs.front().graph_args) a[g.name] = {{"value", g.value}, {"why", g.why}};
+    j["graph_args_trial_1"] = a;
+  }
   j["latency_notes"] = "mapping and planning: compute time per frame and per plan (wall clock); footstep_update: "
                        "request to plan received (wall clock, lock step); terrain_change_to_swing: scripted stone move "
-                       "to the revised plan reaching the controller (simulated time)";
+                       "to the revised plan reaching the controller (simulated time); terrain_change_to_regenerated_swing: the same "
+                       "move to the controller regenerating the swing (simulated time)";
   return j.dump(2);
 }
 

@@ -5,25 +5,46 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "footfall/sim/judge.hpp"
+#include "scenario_graph_args.hpp"
 #include "footfall/sim/touchdown_recorder.hpp"
 
 namespace footfall::sim {
+
+struct ScenarioRunResult;
 
 struct ScenarioRunOptions {
   std::string scenario_path;
   std::string graph_path;       ///< launch config with the components (default.yaml)
   int trial = 0;                ///< sensor noise seed = scenario seed + trial
-  bool realtime = false;        ///< pace the lock step at wall-clock speed
+  /// Free-running, as deployed: the config's executor threads, the robot's wall-clock
+  /// 500 Hz loop driving simulated time, the planner's wall-clock budget in force. Off:
+  /// lock step (one thread, every callback between two control periods: deterministic).
+  bool realtime = false;
+  /// Write every component's effective parameters here (JSON) once the graph is built.
+  std::string dump_params_path;
+  /// Two hosts, as deployed: the motion host's container in this process, the vision
+  /// host's as a `footfall run` child, over DDS/UDP only; in two network namespaces joined
+  /// by a veth pair when this process may make them (root), on loopback otherwise.
+  /// Implies realtime.
+  bool two_host = false;
+  bool use_netns = true;        ///< two_host: namespaces when possible (false: loopback)
+  std::string discovery = "multicast";  ///< two_host: "multicast" or "server" (fastdds discovery)
+  std::string footfall_binary;  ///< two_host: the `footfall` tool (default: beside this program)
+  std::string work_dir;         ///< two_host: the vision host's graph and log go here
   bool dds = false;             ///< keep the DDS participant (to inspect a run with `footfall topic`)
   int domain_id = 0;
   /// Extra parameters, "component.param" -> YAML scalar text, applied over the config's.
   std::map<std::string, std::string> params;
   bool progress = true;         ///< a progress line on stderr
+  /// Called once the graph is built, before it starts, with the result's setup fields
+  /// (scenario, seed, mode, graph_args, vision_host_command) filled in.
+  std::function<void(const ScenarioRunResult&)> on_setup;
 };
 
 struct TimeSeries {
@@ -52,6 +73,16 @@ struct ScenarioRunResult {
   int steps = 0;
   int replans = 0;              ///< unsolicited plan revisions received
   int plans = 0, plans_failed = 0;
+  /// From the controller's last status: plans it refused (any reason) and ignored (late,
+  /// duplicate, superseded); swing regenerations after a landing change.
+  int plans_refused = 0, plans_ignored = 0, swing_retargets = 0;
+  bool planner_lost = false;    ///< the controller had lost its planner at the end
+  std::vector<GraphArg> graph_args;  ///< the launch arguments this trial ran with
+  std::string mode;             ///< "lock step", "free-running" or "two-host (...)"
+  std::string vision_host_command;  ///< two-host: how the vision host was started
+  std::string vision_host_log;
+  /// Scripted terrain change to the controller's regenerated swing, simulated ms.
+  std::vector<double> terrain_change_to_retarget_ms;
   std::vector<double> mapping_us, planning_us, footstep_update_ms, terrain_change_to_swing_ms;
   std::vector<Touchdown> touchdowns;
   std::vector<PlannedStep> planned;

@@ -34,8 +34,13 @@ struct WalkingControllerOptions {
   StateEstimatorOptions estimator;   ///< estimator.dt is taken from preview.dt
   StateMachineOptions state_machine;
   /// Walking ends (stopping) when a footstep request has gone unanswered this long, s;
-  /// 0 = never.
+  /// 0 = never. The planner then counts as lost (planner_lost()) until a plan is accepted.
   double planner_timeout_s = 1.0;
+  /// A plan answering a request made before steps landed must agree with where they
+  /// landed (the rest of the plan stands on them): position within this, m.
+  double max_landed_mismatch_m = 0.05;
+  /// Same, yaw, rad.
+  double max_landed_mismatch_yaw_rad = 0.15;
   /// Ask the planner once per single support when this fraction of it has passed.
   double request_phase = 0.05;
   /// While standing with a non-zero walk command, ask this often, s.
@@ -164,7 +169,16 @@ class WalkingController {
   const StepDataBuffer& buffer() const { return buffer_; }
   const WalkingControllerOptions& options() const { return options_; }
   const std::vector<std::string>& warnings() const { return stabiliser_.warnings(); }
+  /// No plan was accepted for planner_timeout_s after a request: walking stops after the
+  /// swinging step (or does not start). Cleared by the next accepted plan.
+  bool planner_lost() const { return planner_lost_; }
+  /// The newest request made (0 before the first).
+  std::uint32_t newest_request_seq() const { return next_seq_ - 1; }
   std::uint32_t plans_accepted() const { return plans_accepted_; }
+  /// Mid-swing landing changes that regenerated the swing trajectory, and the time of the
+  /// newest one (s; -1 before the first): the end of the terrain-change-to-swing latency.
+  std::uint32_t swing_retargets() const { return swing_retargets_; }
+  double last_swing_retarget_s() const { return last_swing_retarget_s_; }
   std::uint32_t plans_rejected() const { return plans_rejected_; }
   const char* last_rejection() const { return last_rejection_.reason; }
   const PreviewController& preview() const { return preview_; }
@@ -202,6 +216,9 @@ class WalkingController {
   bool requested_this_swing_ = false;
   double last_request_time_ = -1e9;
   double unanswered_since_ = -1.0;  // first request since the last accepted plan, -1 if none
+  bool planner_lost_ = false;
+  std::uint32_t swing_retargets_ = 0;
+  double last_swing_retarget_s_ = -1.0;
   std::uint32_t next_seq_ = 1;
   struct RequestRecord {
     std::uint32_t seq = 0;

@@ -1,0 +1,159 @@
+// PlanGate: one planner, answers to real requests only, in order, fresh.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+
+#include "footfall/control/plan_gate.hpp"
+
+namespace footfall::control {
+namespace {
+
+WriterId Writer(std::uint8_t tag) {
+  WriterId w;
+  w.bytes.fill(0x10);
+  w.bytes[15] = tag;
+  return w;
+}
+
+PlanHeader Plan(std::uint32_t seq, std::uint32_t rev, const WriterId& w, double stamp) {
+  PlanHeader h;
+  h.request_seq = seq;
+  h.revision = rev;
+  h.writer = w;
+  h.stamp_s = stamp;
+  h.map_stamp_s = stamp - 0.03;
+  return h;
+}
+
+bool Says(const GateResult& r, const char* text) { return std::strstr(r.why.reason, text) != nullptr; }
+
+TEST(PlanGate, FirstWriterBindsAndAnotherIsRefusedWhileItIsAlive) {
+  PlanGate gate;
+  gate.NoteRequest(1);
+  const GateResult a = gate.Admit(Plan(1, 0, Writer(1), 10.0), 10.001);
+  ASSERT_TRUE(a) << a.why.reason;
+  EXPECT_TRUE(a.first_bind);
+  // Another writer replays the live request with a higher revision.
+  const GateResult b = gate.Admit(Plan(1, 1, Writer(2), 10.1), 10.101);
+  EXPECT_EQ(b.verdict, GateResult::kRefuse);
+  EXPECT_TRUE(b.foreign);
+  EXPECT_TRUE(Says(b, "second planner")) << b.why.reason;
+  EXPECT_EQ(gate.foreign_plans(), 1u);
+  EXPECT_EQ(gate.last_foreign(), Writer(2));
+  // The bound planner's own revision still passes.
+  EXPECT_TRUE(gate.Admit(Plan(1, 1, Writer(1), 10.2), 10.201));
+}
+
+TEST(PlanGate, AnotherWriterTakesOverOnlyAfterTheBoundOneWasSilent) {
+  PlanGate gate;  // rebind_after_s 1.0
+  gate.NoteRequest(5);
+  ASSERT_TRUE(gate.Admit(Plan(5, 0, Writer(1), 1.0), 1.0));
+  gate.NoteRequest(6);
+  EXPECT_EQ(gate.Admit(Plan(6, 0, Writer(2), 1.9), 1.9).verdict, GateResult::kRefuse);  // 0.9 s of silence
+  // The refused answer of a non-OK status never takes over, even after the silence.
+  PlanHeader failed = Plan(6, 0, Writer(2), 2.5);
+  failed.ok = false;
+  EXPECT_EQ(gate.Admit(failed, 2.5).verdict, GateResult::kRefuse);
+  const GateResult r = gate.Admit(Plan(6, 0, Writer(2), 2.5), 2.5);
+  ASSERT_TRUE(r) << r.why.reason;
+  EXPECT_TRUE(r.rebound);
+  EXPECT_EQ(gate.planner(), Writer(2));
+  // Now the old writer is the foreign one.
+  EXPECT_EQ(gate.Admit(Plan(6, 1, Writer(1), 2.6), 2.6).verdict, GateResult::kRefuse);
+}
+
+TEST(PlanGate, RefusedOrIgnoredAnswersOfTheBoundPlannerKeepItAlive) {
+  PlanGate gate;
+  gate.NoteRequest(1);
+  ASSERT_TRUE(gate.Admit(Plan(1, 0, Writer(1), 1.0), 1.0));
+  EXPECT_EQ(gate.Admit(Plan(1, 0, Writer(1), 1.8), 1.8).verdict, GateResult::kIgnore);  // duplicate
+  EXPECT_NEAR(gate.silence_s(2.0), 0.2, 1e-12);
+  // So another writer at 2.5 s (0.7 s after the duplicate) cannot take over.
+  gate.NoteRequest(2);
+  EXPECT_EQ(gate.Admit(Plan(2, 0, Writer(2), 2.5), 2.5).verdict, GateResult::kRefuse);
+}
+
+TEST(PlanGate, OnlyAnswersToRequestsThatWereMade) {
+  PlanGate gate;
+  EXPECT_EQ(gate.Admit(Plan(1, 0, Writer(1), 1.0), 1.0).verdict, GateResult::kRefuse);  // no request yet
+  gate.NoteRequest(3);
+  const GateResult r = gate.Admit(Plan(4, 0, Writer(1), 1.0), 1.0);
+  EXPECT_EQ(r.verdict, GateResult::kRefuse);
+  EXPECT_TRUE(Says(r, "never made")) << r.why.reason;
+  EXPECT_FALSE(gate.bound()) << "a refused plan must not bind its writer";
+  EXPECT_EQ(gate.Admit(Plan(0, 0, Writer(1), 1.0), 1.0).verdict, GateResult::kRefuse);
+  EXPECT_TRUE(gate.Admit(Plan(3, 0, Writer(1), 1.0), 1.0));
+}
+
+TEST(PlanGate, LateDuplicateAndOutOfOrderPlansAreIgnored) {
+  PlanGate gate;
+  gate.NoteRequest(8);
+  ASSERT_TRUE(gate.Admit(Plan(7, 0, Writer(1), 1.0), 1.0));
+  ASSERT_TRUE(gate.Admit(Plan(8, 0, Writer(1), 1.1), 1.1));
+  GateResult late = gate.Admit(Plan(7, 1, Writer(1), 1.2), 1.2);  // a revision of the older request
+  EXPECT_EQ(late.verdict, GateResult::kIgnore);
+  EXPECT_TRUE(Says(late, "late plan")) << late.why.reason;
+  ASSERT_TRUE(gate.Admit(Plan(8, 2, Writer(1), 1.3), 1.3));
+  EXPECT_EQ(gate.Admit(Plan(8, 2, Writer(1), 1.3), 1.31).verdict, GateResult::kIgnore);  // duplicate
+  const GateResult old_rev = gate.Admit(Plan(8, 1, Writer(1), 1.25), 1.32);               // reordered
+  EXPECT_EQ(old_rev.verdict, GateResult::kIgnore);
+  EXPECT_TRUE(Says(old_rev, "not newer")) << old_rev.why.reason;
+  EXPECT_TRUE(gate.Admit(Plan(8, 3, Writer(1), 1.33), 1.33));
+}
+
+TEST(PlanGate, StaleFutureAndOldMapStampsAreRefused) {
+  PlanGate gate;  // max_plan_age 0.5 s, max_future 0.05 s, max_map_age 1.0 s
+  gate.NoteRequest(2);
+  const GateResult stale = gate.Admit(Plan(1, 0, Writer(1), 0.0), 10.0);  // stamped 10 s ago
+  EXPECT_EQ(stale.verdict, GateResult::kRefuse);
+  EXPECT_TRUE(Says(stale, "stale plan")) << stale.why.reason;
+  const GateResult future = gate.Admit(Plan(1, 0, Writer(1), 10.2), 10.0);
+  EXPECT_TRUE(Says(future, "in the future")) << future.why.reason;
+  PlanHeader old_map = Plan(1, 0, Writer(1), 10.0);
+  old_map.map_stamp_s = 8.5;
+  const GateResult map = gate.Admit(old_map, 10.0);
+  EXPECT_TRUE(Says(map, "map 1.500 s old")) << map.why.reason;
+  PlanHeader nan = Plan(1, 0, Writer(1), std::numeric_limits<double>::quiet_NaN());
+  EXPECT_EQ(gate.Admit(nan, 10.0).verdict, GateResult::kRefuse);
+  EXPECT_FALSE(gate.bound());
+  // A failed answer carries no map to judge.
+  PlanHeader failed = Plan(1, 0, Writer(1), 10.0);
+  failed.ok = false;
+  failed.map_stamp_s = 0.0;
+  EXPECT_TRUE(gate.Admit(failed, 10.0));
+  EXPECT_TRUE(gate.Admit(Plan(2, 0, Writer(1), 10.0), 10.01));
+}
+
+TEST(PlanGate, ResetForgetsTheBinding) {
+  PlanGate gate;
+  gate.NoteRequest(1);
+  ASSERT_TRUE(gate.Admit(Plan(1, 0, Writer(1), 1.0), 1.0));
+  gate.Reset();
+  EXPECT_FALSE(gate.bound());
+  gate.NoteRequest(1);
+  EXPECT_TRUE(gate.Admit(Plan(1, 0, Writer(2), 1.1), 1.1).first_bind);
+}
+
+TEST(PlanGate, BadOptionsAreRefusedByName) {
+  PlanGateOptions o;
+  o.max_plan_age_s = 0.0;
+  EXPECT_THROW({ PlanGate g(o); }, std::invalid_argument);
+  o = PlanGateOptions();
+  o.rebind_after_s = std::numeric_limits<double>::infinity();
+  try {
+    PlanGate g(o);
+    ADD_FAILURE();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("rebind_after_s"), std::string::npos);
+  }
+}
+
+TEST(PlanGate, WriterIdPrintsLikeAGuid) {
+  char buf[48];
+  EXPECT_STREQ(Writer(0xab).Format(buf), "10.10.10.10.10.10.10.10.10.10.10.10|10.10.10.ab");
+}
+
+}  // namespace
+}  // namespace footfall::control

@@ -1,0 +1,205 @@
+// The motion host stays safe when the vision host or the link between them fails (issue 9):
+// the default graph split over two network namespaces joined by a veth pair, as on two
+// machines, free-running on the stepping stones. The vision host (camera, VIO, mapper,
+// planner) and the motion host (robot, controller) are `footfall run --container` child
+// processes; this test process joins the motion host's namespace and watches
+// /controller/status and /sim/world there, as a tool on that host would.
+//
+// Timing varies with the machine's load, so the assertions are behaviour with wide
+// margins: stopped in double support within 3 steps of the loss with no fall, walking on
+// to the goal once plans come again. Success rates over many runs are in
+// scripts/evaluate.sh, not here.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <chrono>
+#include <fstream>
+#include <functional>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "child_process.hpp"
+#include "footfall/runtime/component.hpp"
+#include "footfall_msgs/types.hpp"
+#include "netns_pair.hpp"
+
+namespace fr = footfall::runtime;
+namespace ft = footfall::test;
+
+namespace {
+
+constexpr int kDomain = 47;
+const std::string kFootfall = FOOTFALL_BINARY_DIR "/bin/footfall";
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+bool Replace(std::string* text, const std::string& from, const std::string& to) {
+  const auto at = text->find(from);
+  if (at == std::string::npos) return false;
+  text->replace(at, from.size(), to);
+  return true;
+}
+
+class Watcher : public fr::Component {
+ public:
+  explicit Watcher(const fr::ComponentOptions& o) : Component(o) {
+    status_sub_ = create_subscription<footfall::msg::ControllerStatus>(
+        "/controller/status", fr::QosProfile::Reliable(1), [this](const std::shared_ptr<const footfall::msg::ControllerStatus>& s) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          status_ = s;
+          if (s->planner_lost()) saw_lost_ = true;
+        });
+    world_sub_ = create_subscription<footfall::msg::WorldState>(
+        "/sim/world", fr::QosProfile::Reliable(1), [this](const std::shared_ptr<const footfall::msg::WorldState>& w) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          world_ = w;
+        });
+  }
+  std::shared_ptr<const footfall::msg::ControllerStatus> status() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return status_;
+  }
+  std::shared_ptr<const footfall::msg::WorldState> world() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return world_;
+  }
+  bool saw_lost() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return saw_lost_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::shared_ptr<const footfall::msg::ControllerStatus> status_;
+  std::shared_ptr<const footfall::msg::WorldState> world_;
+  bool saw_lost_ = false;
+  std::shared_ptr<fr::Subscription<footfall::msg::ControllerStatus>> status_sub_;
+  std::shared_ptr<fr::Subscription<footfall::msg::WorldState>> world_sub_;
+};
+
+class TwoHostFaults : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    net_ = std::make_unique<footfall::sim::NetnsPair>(std::to_string(getpid() % 100000), 233);
+    if (!net_->Available()) GTEST_SKIP() << "two network namespaces: " << net_->why() << "; skipped";
+    dir_ = ft::TempDir("two_host_faults");
+    std::string graph = Slurp(FOOTFALL_SOURCE_DIR "/launch_configs/default.yaml");
+    // UDP only: the namespaces share /dev/shm, and two real hosts would not.
+    ASSERT_TRUE(Replace(&graph, "- dds: {domain_id: 0, transports: [shm, udpv4]",
+                        "- dds: {domain_id: " + std::to_string(kDomain) + ", transports: [udpv4]"))
+        << "default.yaml's dds line changed; update this test";
+    ft::WriteFile(dir_ + "/graph.yaml", graph);
+    // The stepping stones with room in the time limit for a stop and a restart.
+    std::string course = Slurp(FOOTFALL_SOURCE_DIR "/launch_configs/scenarios/stepping_stones.yaml");
+    ASSERT_TRUE(Replace(&course, "time_limit_s: 40", "time_limit_s: 90")) << "stepping_stones.yaml's time limit changed";
+    ft::WriteFile(dir_ + "/course.yaml", course);
+    ASSERT_TRUE(net_->EnterB());
+    fr::ContextOptions o;
+    o.dds.domain_id = kDomain;
+    o.dds.shared_memory = false;
+    ctx_ = std::make_unique<fr::Context>(o);
+    fr::ComponentOptions co;
+    co.context = ctx_.get();
+    co.name = "watcher";
+    watcher_ = std::make_unique<Watcher>(co);
+    ctx_->Start();
+  }
+  void TearDown() override {
+    vision_.reset();
+    motion_.reset();
+    if (ctx_) ctx_->Stop();
+    watcher_.reset();
+    ctx_.reset();
+  }
+
+  std::unique_ptr<ft::ChildProcess> Host(const std::string& ns, const std::string& container, int n) {
+    return std::make_unique<ft::ChildProcess>(
+        std::vector<std::string>{"ip", "netns", "exec", ns, kFootfall, "run", dir_ + "/graph.yaml", "--container", container,
+                                 "--duration", "150", "scenario:=" + dir_ + "/course.yaml"},
+        dir_ + "/" + container + std::to_string(n) + ".log");
+  }
+  void StartVision() { vision_ = Host(net_->a(), "vision_host", ++vision_starts_); }
+  void StartMotion() { motion_ = Host(net_->b(), "motion_host", ++motion_starts_); }
+
+  static bool WaitFor(const std::function<bool()>& pred, double seconds) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < end) {
+      if (pred()) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return pred();
+  }
+  unsigned Steps() const {
+    const auto s = watcher_->status();
+    return s ? s->step_index() : 0;
+  }
+  std::string Outcome() const {
+    const auto w = watcher_->world();
+    return w ? w->outcome() + (w->outcome_reason().empty() ? "" : ": " + w->outcome_reason()) : "no WorldState";
+  }
+  bool StandingWithPlannerLost() const {
+    const auto s = watcher_->status();
+    return s && s->planner_lost() && s->phase() == 0 && s->state_name() == "standing";
+  }
+  std::string Logs() const {
+    std::string out;
+    for (int i = 1; i <= motion_starts_; ++i) out += "\n--- motion host " + std::to_string(i) + ":\n" + Slurp(dir_ + "/motion_host" + std::to_string(i) + ".log");
+    for (int i = 1; i <= vision_starts_; ++i) out += "\n--- vision host " + std::to_string(i) + ":\n" + Slurp(dir_ + "/vision_host" + std::to_string(i) + ".log");
+    return out;
+  }
+  // Walks onto the stones: 4 steps taken, no verdict yet.
+  void WalkOntoTheStones() {
+    StartMotion();
+    StartVision();
+    ASSERT_TRUE(WaitFor([&] { return Steps() >= 4; }, 60)) << "steps " << Steps() << ", " << Outcome() << Logs();
+    ASSERT_EQ(watcher_->world()->outcome(), "running") << Outcome() << Logs();
+  }
+
+  std::unique_ptr<footfall::sim::NetnsPair> net_;
+  std::string dir_;
+  std::unique_ptr<fr::Context> ctx_;
+  std::unique_ptr<Watcher> watcher_;
+  std::unique_ptr<ft::ChildProcess> vision_, motion_;
+  int vision_starts_ = 0, motion_starts_ = 0;
+};
+
+TEST_F(TwoHostFaults, VisionHostKilledMidWalkRobotStandsThenWalksOnWhenItReturns) {
+  WalkOntoTheStones();
+  vision_->Kill(SIGKILL);
+  const unsigned at_kill = Steps();
+  ASSERT_TRUE(WaitFor([&] { return StandingWithPlannerLost(); }, 10)) << "steps " << Steps() << ", " << Outcome() << Logs();
+  EXPECT_LE(Steps(), at_kill + 3) << "walked on blind";
+  const unsigned stood_at = Steps();
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  EXPECT_EQ(watcher_->world()->outcome(), "running") << Outcome() << Logs();
+  EXPECT_EQ(Steps(), stood_at) << "stepped while the planner was lost";
+  const std::string motion_log = Slurp(dir_ + "/motion_host1.log");
+  EXPECT_NE(motion_log.find("planner lost"), std::string::npos) << Logs();
+  StartVision();
+  ASSERT_TRUE(WaitFor([&] { return watcher_->world()->outcome() != "running"; }, 80)) << Outcome() << Logs();
+  EXPECT_EQ(watcher_->world()->outcome(), "success") << Outcome() << Logs();
+  EXPECT_FALSE(watcher_->status()->planner_lost());
+  EXPECT_NE(Slurp(dir_ + "/motion_host1.log").find("planner back"), std::string::npos) << Logs();
+}
+
+TEST_F(TwoHostFaults, LinkCutForTwoSecondsRobotStandsThenWalksOn) {
+  WalkOntoTheStones();
+  ASSERT_TRUE(net_->SetLink(false));
+  const unsigned at_cut = Steps();
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  const bool stood = WaitFor([&] { return StandingWithPlannerLost(); }, 1.0);
+  const unsigned steps_in_cut = Steps() - at_cut;
+  ASSERT_TRUE(net_->SetLink(true));
+  EXPECT_TRUE(stood || watcher_->saw_lost()) << "the controller never said it lost its planner" << Logs();
+  EXPECT_LE(steps_in_cut, 3u) << "walked on blind";
+  ASSERT_TRUE(WaitFor([&] { return watcher_->world()->outcome() != "running"; }, 80)) << Outcome() << Logs();
+  EXPECT_EQ(watcher_->world()->outcome(), "success") << Outcome() << Logs();
+}
+
+}  // namespace
