@@ -8,9 +8,11 @@ add_library(footfall_runtime SHARED
   src/context.cpp
   src/dds_inspector.cpp
   src/dds_participant.cpp
+  src/effective_parameters.cpp
   src/idl_schema.cpp
   src/latency_histogram.cpp
   src/launch_config.cpp
+  src/launch_scanner.cpp
   src/logger.cpp
   src/parameters.cpp
   src/periodic_loop.cpp
@@ -19,7 +21,7 @@ add_library(footfall_runtime SHARED
 target_include_directories(footfall_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(footfall_runtime
   PUBLIC footfall_msgs fastrtps fastcdr spdlog::spdlog fmt::fmt Threads::Threads
-  PRIVATE yaml-cpp ${CMAKE_DL_LIBS})
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 
 add_executable(footfall tools/footfall.cpp)
 target_link_libraries(footfall PRIVATE footfall_runtime CLI11::CLI11)

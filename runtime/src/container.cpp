@@ -3,13 +3,74 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <set>
 
 #include "footfall/runtime/component_registry.hpp"
+#include "footfall/runtime/logger.hpp"
 
 namespace footfall::runtime {
 
+namespace {
+
+std::string Join(const std::set<std::string>& names) {
+  return names.empty() ? "none" : fmt::format("{}", fmt::join(names, ", "));
+}
+
+// Refuses remaps and QoS overrides of topics `node`'s component does not use. The topics
+// its code asks for are learnt by building it again without remaps or overrides in a
+// private context with DDS off: that context's topic table is exactly its own.
+void CheckTopicsUsed(const NodeConfig& node, const ComponentOptions& built_with, ClockType clock) {
+  if (node.remappings.empty() && node.qos_overrides.empty()) return;
+  ContextOptions o;
+  o.enable_dds = false;
+  o.executor_threads = 0;
+  o.clock = clock;
+  Context probe(o);
+  ComponentOptions plain = built_with;
+  plain.context = &probe;
+  plain.remappings.clear();
+  plain.qos_overrides.clear();
+  ComponentRegistry::Instance().Create(node.plugin, plain).reset();
+  std::set<std::string> code, resolved;
+  for (const auto& t : probe.Topics()) {
+    code.insert(t.name);
+    auto r = node.remappings.find(t.name);
+    resolved.insert(r == node.remappings.end() ? t.name : r->second);
+  }
+  for (const auto& [from, to] : node.remappings)
+    if (!code.count(from))
+      throw LaunchConfigError(fmt::format("{}: component '{}' ({}) uses no topic '{}' to remap (it uses: {})",
+                                          node.remap_where.at(from), node.name, node.plugin, from, Join(code)));
+  for (const auto& [topic, q] : node.qos_overrides)
+    if (!resolved.count(topic))
+      throw LaunchConfigError(fmt::format("{}: component '{}' ({}) uses no topic '{}' to override its QoS (it uses{}: {})",
+                                          node.qos_where.at(topic), node.name, node.plugin, topic,
+                                          node.remappings.empty() ? "" : ", after its remaps", Join(resolved)));
+}
+
+// Turns the named loggers off while alive and restores their levels after: the checking
+// pass builds every component once more, and its log lines would print twice.
+class QuietLoggers {
+ public:
+  explicit QuietLoggers(const std::vector<std::string>& names) {
+    for (const auto& n : names) {
+      auto logger = GetLogger(n);
+      saved_.emplace_back(logger, logger->level());
+      logger->set_level(spdlog::level::off);
+    }
+  }
+  ~QuietLoggers() {
+    for (auto& [logger, level] : saved_) logger->set_level(level);
+  }
+
+ private:
+  std::vector<std::pair<Logger, spdlog::level::level_enum>> saved_;
+};
+
+}  // namespace
+
 Container::Container(Context& context, const ContainerConfig& config,
-                     const std::vector<std::string>& library_dirs)
+                     const std::vector<std::string>& library_dirs, bool check_topics)
     : name_(config.name) {
   for (const auto& node : config.nodes) {
     try {
@@ -28,7 +89,9 @@ Container::Container(Context& context, const ContainerConfig& config,
           lines.push_back(fmt::format("{}: parameter '{}' is not declared by {}", where, pname, node.plugin));
         throw LaunchConfigError(fmt::format("{}", fmt::join(lines, "\n")));
       }
+      if (check_topics) CheckTopicsUsed(node, options, context.options().clock);
       components_.push_back(std::move(component));
+      nodes_.push_back(node);
     } catch (const LaunchConfigError&) {
       throw;
     } catch (const ParameterError& e) {
@@ -67,7 +130,8 @@ Component* Container::Find(const std::string& name) const {
 std::vector<std::string> Graph::DefaultLibraryDirs() { return DefaultComponentSearchPath(); }
 
 Graph::Graph(const LaunchConfig& config, const std::string& only_container,
-             std::vector<std::string> library_dirs) {
+             std::vector<std::string> library_dirs)
+    : file_(config.file), args_(config.args) {
   std::vector<const ContainerConfig*> selected;
   if (only_container.empty()) {
     for (const auto& c : config.containers) selected.push_back(&c);
@@ -81,6 +145,23 @@ Graph::Graph(const LaunchConfig& config, const std::string& only_container,
   // Containers in one process share one executor: it gets the most threads any asks for.
   options.executor_threads = 0;
   for (const auto* c : selected) options.executor_threads = std::max(options.executor_threads, c->threads);
+
+  // Pass 1 (see the class comment): the whole graph in a context without DDS or threads.
+  {
+    std::vector<std::string> names;
+    for (const auto* c : selected)
+      for (const auto& n : c->nodes) names.push_back(n.name);
+    QuietLoggers quiet(names);
+    ContextOptions check = options;
+    check.enable_dds = false;
+    check.executor_threads = 0;
+    Context context(check);
+    std::vector<std::unique_ptr<Container>> trial;
+    for (const auto* c : selected)
+      trial.push_back(std::make_unique<Container>(context, *c, library_dirs, /*check_topics=*/true));
+    while (!trial.empty()) trial.pop_back();
+  }
+  // Pass 2: for real.
   context_ = std::make_unique<Context>(options);
   for (const auto* c : selected)
     containers_.push_back(std::make_unique<Container>(*context_, *c, library_dirs));

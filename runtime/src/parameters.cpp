@@ -54,14 +54,31 @@ std::string Show(const T& v) {
   else return fmt::format("[{}]", fmt::join(v, ", "));
 }
 
+// The stored form of a T (ints are kept as 64-bit).
+template <class T>
+ParameterValue ToValue(const T& v) {
+  if constexpr (std::is_same_v<T, int>) return static_cast<std::int64_t>(v);
+  else return v;
+}
+
 }  // namespace
+
+const char* ToString(ParameterOrigin origin) {
+  switch (origin) {
+    case ParameterOrigin::kDefault: return "default";
+    case ParameterOrigin::kConfig: return "config";
+    case ParameterOrigin::kArgument: return "arg";
+    case ParameterOrigin::kProgram: return "program";
+  }
+  return "?";
+}
 
 std::string ParameterTypeName(const ParameterValue& v) {
   return std::visit([](const auto& x) { return std::string(TypeName<std::decay_t<decltype(x)>>()); }, v);
 }
 
-void ParameterSet::Set(const std::string& name, ParameterValue value, std::string where) {
-  values_[name] = Entry{std::move(value), std::move(where), false};
+void ParameterSet::Set(const std::string& name, ParameterValue value, std::string where, ParameterOrigin origin) {
+  values_[name] = Entry{std::move(value), std::move(where), origin, false};
 }
 
 template <class T>
@@ -69,10 +86,12 @@ T ParameterSet::Get(const std::string& component, const std::string& name, const
                     const ParameterDescriptor& d) const {
   T value = default_value;
   std::string where = "default";
+  ParameterOrigin origin = ParameterOrigin::kDefault;
   auto it = values_.find(name);
   if (it != values_.end()) {
     it->second.used = true;
     where = it->second.where;
+    origin = it->second.origin;
     if (!Convert(it->second.value, &value))
       throw ParameterError(fmt::format("{}: component '{}': parameter '{}' must be {}, got {}{}",
                                        where, component, name, TypeName<T>(),
@@ -98,6 +117,11 @@ T ParameterSet::Get(const std::string& component, const std::string& name, const
       throw ParameterError(fmt::format("{}: component '{}': parameter '{}' = '{}' is not one of: {}",
                                        where, component, name, value, fmt::join(d.choices, ", ")));
   }
+  DeclaredParameter record{name, ToValue(value), ToValue(default_value), origin,
+                           origin == ParameterOrigin::kDefault ? "" : where, d};
+  auto same = std::find_if(declared_.begin(), declared_.end(), [&](const auto& p) { return p.name == name; });
+  if (same != declared_.end()) *same = std::move(record);
+  else declared_.push_back(std::move(record));
   return value;
 }
 

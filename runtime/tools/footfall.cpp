@@ -1,4 +1,4 @@
-// `footfall`: the one command-line tool. `footfall run CONFIG` is the container;
+// `footfall`: the one command-line tool. `footfall run CONFIG [NAME:=VALUE ...]` is the container;
 // `footfall topic list|echo|hz|info` inspects a running graph over DDS, like `ros2 topic`.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -9,6 +9,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <deque>
+#include <fstream>
 #include <mutex>
 #include <thread>
 #include <unistd.h>
@@ -38,23 +39,49 @@ void SleepUntilStop(double duration_s) {
   }
 }
 
-int Run(const std::string& config_path, const std::string& container, double duration_s, bool stats) {
+struct RunFlags {
+  std::string config, container;
+  std::vector<std::string> args;  // NAME:=VALUE
+  double duration_s = 0;
+  bool stats = false;
+  bool print_params = false;
+  std::string dump_params;  // file
+};
+
+int Run(const RunFlags& f) {
   fr::LaunchConfig config;
   std::unique_ptr<fr::Graph> graph;
+  const bool params_only = f.print_params || !f.dump_params.empty();
   try {
-    config = fr::LoadLaunchConfig(config_path);
-    graph = std::make_unique<fr::Graph>(config, container);
+    config = fr::LoadLaunchConfig(f.config, fr::ParseLaunchArguments(f.args));
+    fmt::print(stderr, "footfall run: launch arguments: {}\n", config.ArgsSummary());
+    // Listing parameters needs the components built (their declared defaults), not DDS.
+    if (params_only) config.dds_enabled = false;
+    graph = std::make_unique<fr::Graph>(config, f.container);
   } catch (const std::exception& e) {
     fmt::print(stderr, "footfall run: {}\nnothing was started.\n", e.what());
     return 2;
   }
+  if (params_only) {
+    if (f.print_params) fmt::print("{}", fr::EffectiveParametersText(*graph));
+    if (!f.dump_params.empty()) {
+      std::ofstream out(f.dump_params);
+      out << fr::EffectiveParametersJson(*graph) << "\n";
+      if (!out) {
+        fmt::print(stderr, "footfall run: cannot write '{}'\n", f.dump_params);
+        return 2;
+      }
+      fmt::print(stderr, "footfall run: effective parameters written to {}\n", f.dump_params);
+    }
+    return 0;  // nothing started
+  }
   std::size_t n = 0;
   for (const auto& c : graph->containers()) n += c->components().size();
   fmt::print(stderr, "footfall run: {} container(s), {} component(s) from {}{}\n", graph->containers().size(), n,
-             config_path, container.empty() ? "" : " (container " + container + ")");
+             f.config, f.container.empty() ? "" : " (container " + f.container + ")");
   graph->Start();
-  SleepUntilStop(duration_s);
-  if (stats) {
+  SleepUntilStop(f.duration_s);
+  if (f.stats) {
     for (const auto& s : graph->context().AllLoopStats())
       fmt::print(stderr,
                  "loop {}: {} ticks at {:.0f} us, misses {}, lateness p50 {:.0f} p99 {:.0f} max {:.0f} us, "
@@ -281,15 +308,17 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.footer("More: footfall scenario FILE [--trials N] [--report DIR] ... (see footfall scenario --help)");
 
-  std::string config, container;
-  double duration = 0;
-  bool stats = false;
+  RunFlags rf;
   auto* run = app.add_subcommand("run", "run the containers of a launch config in this process");
-  run->add_option("config", config, "launch config (YAML)")->required()->check(CLI::ExistingFile);
-  run->add_option("--container", container, "run only this container (one host's share of the graph)");
-  run->add_option("--duration", duration, "stop after this many seconds (default: until Ctrl-C)")
+  run->add_option("config", rf.config, "launch config (YAML)")->required()->check(CLI::ExistingFile);
+  run->add_option("args", rf.args, "launch arguments, NAME:=VALUE (ROS 2 syntax)");
+  run->add_option("--container", rf.container, "run only this container (one host's share of the graph)");
+  run->add_option("--duration", rf.duration_s, "stop after this many seconds (default: until Ctrl-C)")
       ->check(CLI::NonNegativeNumber);
-  run->add_flag("--stats", stats, "print loop and topic statistics at exit");
+  run->add_flag("--stats", rf.stats, "print loop and topic statistics at exit");
+  run->add_flag("--print-params", rf.print_params,
+                "build the graph (no DDS), print every component's effective parameters and their sources, exit");
+  run->add_option("--dump-params", rf.dump_params, "the same as JSON into this file, then exit");
 
   auto* topic = app.add_subcommand("topic", "inspect the graph's topics over DDS");
   topic->require_subcommand(1);
@@ -322,7 +351,7 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   try {
-    if (*run) return Run(config, container, duration, stats);
+    if (*run) return Run(rf);
     if (*list) return TopicList(flags, types);
     if (*info) return TopicInfo(flags, name, verbose);
     if (*echo) return TopicEcho(flags, name, count, timeout, full, idl_files);

@@ -7,12 +7,18 @@ set(RT_LIBS footfall_runtime)
 footfall_add_gtest(NAME test_runtime_topics SOURCES test_topics.cpp LIBS ${RT_LIBS})
 footfall_add_gtest(NAME test_runtime_executors SOURCES test_executors.cpp LIBS ${RT_LIBS})
 footfall_add_gtest(NAME test_runtime_launch_config SOURCES test_launch_config.cpp LIBS ${RT_LIBS})
+footfall_add_gtest(NAME test_runtime_launch_arguments SOURCES test_launch_arguments.cpp
+                   LIBS ${RT_LIBS} nlohmann_json::nlohmann_json)
+footfall_add_gtest(NAME test_runtime_launch_validation SOURCES test_launch_validation.cpp LIBS ${RT_LIBS})
+footfall_add_gtest(NAME test_runtime_graph_build SOURCES test_graph_build.cpp LIBS ${RT_LIBS})
 footfall_add_gtest(NAME test_runtime_idl_schema SOURCES test_idl_schema.cpp LIBS ${RT_LIBS})
 footfall_add_gtest(NAME test_runtime_processes SOURCES test_processes.cpp LIBS ${RT_LIBS} TIMEOUT 180)
 target_include_directories(test_runtime_processes PRIVATE fixtures)
 target_include_directories(test_runtime_idl_schema PRIVATE fixtures)
-add_dependencies(test_runtime_processes footfall footfall_test_components)
+add_dependencies(test_runtime_processes footfall footfall_test_components footfall_sim_components
+                 footfall_mapping_components footfall_planning_components footfall_control_components)
 add_dependencies(test_runtime_launch_config footfall_test_components)
+add_dependencies(test_runtime_graph_build footfall_test_components)
 
 # A reader written with another vendor's DDS (Cyclone), its types compiled by Cyclone's
 # idlc from the same IDL: proof that any conforming DDS tool can read the graph.

@@ -143,6 +143,79 @@ TEST(Processes, BadLaunchConfigExitsNonZeroAndStartsNothing) {
   EXPECT_NE(out.find("nothing was started"), std::string::npos) << out;
 }
 
+TEST(Processes, RunTakesLaunchArgumentsAndPrintsEffectiveParameters) {
+  const std::string dir = ft::TempDir("params");
+  const std::string out_file = dir + "/received.txt";
+  ft::WriteFile(dir + "/graph.yaml", fmt::format(R"yaml(launch:
+  - arg: {{name: count, default: 20, description: "plans to send"}}
+  - arg: {{name: out}}
+  - dds: {{enabled: false}}
+  - node_container:
+      name: host
+      composable_node:
+        - pkg: footfall_test_components
+          plugin: footfall::test::PlanTalker
+          name: talker
+          param: [{{name: count, value: $(var count)}}, {{name: period_s, value: 0.001}}]
+        - pkg: footfall_test_components
+          plugin: footfall::test::PlanListener
+          name: listener
+          param: [{{name: out_file, value: "$(var out)"}}]
+)yaml"));
+  ft::ChildProcess print({kFootfall, "run", dir + "/graph.yaml", "count:=5", "out:=" + out_file, "--print-params",
+                          "--dump-params", dir + "/params.json"},
+                         dir + "/print.log");
+  ASSERT_TRUE(print.Wait(30));
+  EXPECT_EQ(print.exit_code(), 0) << print.Output();
+  const std::string out = print.Output();
+  EXPECT_NE(out.find("footfall run: launch arguments: count:=5 (command line), out:=" + out_file + " (command line)"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("  count = 5  [arg: " + dir + "/graph.yaml:11:42 ($(var count) = 5 from the command line)"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("  period_s = 0.001  [config: " + dir + "/graph.yaml:11:84"), std::string::npos) << out;
+  EXPECT_NE(out.find("  topic = /test/plans  [default of the component]"), std::string::npos) << out;
+  const std::string json = ft::ReadFile(dir + "/params.json");
+  EXPECT_NE(json.find("\"name\": \"talker\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"source\": \"arg\""), std::string::npos) << json;
+  // Nothing ran: the talker never sent, the listener never wrote.
+  EXPECT_FALSE(std::filesystem::exists(out_file));
+
+  // An argument the file does not declare, and one it needs but is not given.
+  ft::ChildProcess extra({kFootfall, "run", dir + "/graph.yaml", "out:=x", "cuont:=5"}, dir + "/extra.log");
+  ASSERT_TRUE(extra.Wait(30));
+  EXPECT_EQ(extra.exit_code(), 2);
+  EXPECT_NE(extra.Output().find("launch argument 'cuont' (given as cuont:=5) is not declared (declared: count, out)"),
+            std::string::npos)
+      << extra.Output();
+  ft::ChildProcess missing({kFootfall, "run", dir + "/graph.yaml"}, dir + "/missing.log");
+  ASSERT_TRUE(missing.Wait(30));
+  EXPECT_EQ(missing.exit_code(), 2);
+  EXPECT_NE(missing.Output().find("graph.yaml:3:10: launch[1].arg: launch argument 'out' has no default and was not given"),
+            std::string::npos)
+      << missing.Output();
+}
+
+TEST(Processes, DefaultGraphPrintsItsRunSettingsWithTheirSources) {
+  // The paper's run in one file: what `footfall run launch_configs/default.yaml` uses.
+  const std::string dir = ft::TempDir("default_params");
+  ft::ChildProcess print({kFootfall, "run", FOOTFALL_SOURCE_DIR "/launch_configs/default.yaml", "walk_speed:=0.25",
+                          "--print-params"},
+                         dir + "/print.log");
+  ASSERT_TRUE(print.Wait(120));
+  const std::string out = print.Output();
+  EXPECT_EQ(print.exit_code(), 0) << out;
+  for (const std::string line :
+       {"  floor_policy = forbid_lowest  [arg: ", "  walk_speed = 0.25  [arg: ", "  scenario = stepping_stones.yaml  [arg: ",
+        "  realtime = true  [arg: ", "  time_budget_us = 1500.0  [arg: ", "  seed = 1  [arg: "})
+    EXPECT_NE(out.find(line), std::string::npos) << line << "\n" << out;
+  EXPECT_NE(out.find("walk_speed:=0.25 (command line)"), std::string::npos) << out;
+  EXPECT_NE(out.find("floor_policy:=forbid_lowest (default in " FOOTFALL_SOURCE_DIR "/launch_configs/default.yaml:"),
+            std::string::npos)
+      << out;
+}
+
 TEST(Processes, TwoHostsInNetworkNamespacesExchangeFootstepPlans) {
   if (geteuid() != 0) GTEST_SKIP() << "two-host test needs root to create network namespaces; skipped";
   const std::string tag = std::to_string(getpid() % 100000);

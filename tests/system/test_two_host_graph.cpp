@@ -34,13 +34,6 @@ std::string SplitConfig() {
   if (at == std::string::npos) return "";
   std::string out = text;
   out.replace(at, from.size(), "- dds: {domain_id: " + std::to_string(kDomain) + ", transports: [udpv4]");
-  // Flat ground: the point here is the loop across processes, and a test in real time on
-  // a shared machine should not hang on the stepping stones' margins (docs/scenarios.md
-  // has their success rates, lock step and real time).
-  const std::string course = "value: stepping_stones.yaml";
-  const auto c = out.find(course);
-  if (c == std::string::npos) return "";
-  out.replace(c, course.size(), "value: flat.yaml");
   return out;
 }
 
@@ -71,7 +64,7 @@ class Watcher : public fr::Component {
 
 TEST(TwoHostGraph, RobotWalksOnPlansFromTheOtherProcess) {
   const std::string config = SplitConfig();
-  ASSERT_FALSE(config.empty()) << "default.yaml's dds or scenario line changed; update this test";
+  ASSERT_FALSE(config.empty()) << "default.yaml's dds line changed; update this test";
   const std::string dir = ft::TempDir("two_host_graph");
   ft::WriteFile(dir + "/graph.yaml", config);
 
@@ -85,10 +78,14 @@ TEST(TwoHostGraph, RobotWalksOnPlansFromTheOtherProcess) {
   Watcher watcher(co);
   ctx.Start();
 
+  // Flat ground (launch arguments of default.yaml): the point here is the loop across
+  // processes, and a test in real time on a shared machine should not hang on the stepping
+  // stones' margins (docs/scenarios.md has their success rates, lock step and real time).
   const std::string footfall = FOOTFALL_BINARY_DIR "/bin/footfall";
-  ft::ChildProcess vision({footfall, "run", dir + "/graph.yaml", "--container", "vision_host", "--duration", "60"},
+  const std::string flat = "scenario:=flat.yaml", floor = "floor_policy:=steppable";
+  ft::ChildProcess vision({footfall, "run", dir + "/graph.yaml", flat, floor, "--container", "vision_host", "--duration", "60"},
                           dir + "/vision.log");
-  ft::ChildProcess motion({footfall, "run", dir + "/graph.yaml", "--container", "motion_host", "--duration", "60"},
+  ft::ChildProcess motion({footfall, "run", dir + "/graph.yaml", flat, floor, "--container", "motion_host", "--duration", "60"},
                           dir + "/motion.log");
   // Six steps, each landing planned on the vision host (the motion host has no planner).
   constexpr unsigned kSteps = 6;

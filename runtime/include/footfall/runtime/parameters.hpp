@@ -29,10 +29,31 @@ struct ParameterDescriptor {
   std::vector<std::string> choices;  ///< strings: allowed values (empty = any)
 };
 
+/// Where a parameter's effective value came from.
+enum class ParameterOrigin {
+  kDefault,   ///< the component's declared default (nothing set it)
+  kConfig,    ///< written in the launch config
+  kArgument,  ///< the launch config, through a $(var NAME) launch argument
+  kProgram,   ///< set by a program on the loaded config (e.g. `footfall scenario --param`)
+};
+/// "default", "config", "arg", "program".
+const char* ToString(ParameterOrigin origin);
+
+/// One declared parameter as the component saw it: what `footfall run --print-params` shows.
+struct DeclaredParameter {
+  std::string name;
+  ParameterValue value;          ///< effective
+  ParameterValue default_value;  ///< the component's own default
+  ParameterOrigin origin = ParameterOrigin::kDefault;
+  std::string where;             ///< the Set() location; "" for the default
+  ParameterDescriptor descriptor;
+};
+
 class ParameterSet {
  public:
   /// Sets `name`; `where` says where it came from ("graph.yaml:12:9"), for errors.
-  void Set(const std::string& name, ParameterValue value, std::string where = "");
+  void Set(const std::string& name, ParameterValue value, std::string where = "",
+           ParameterOrigin origin = ParameterOrigin::kProgram);
   bool Has(const std::string& name) const { return values_.count(name) > 0; }
 
   /// The value of `name` as T, or `default_value` if unset. Marks it used. Ints are
@@ -44,14 +65,20 @@ class ParameterSet {
   /// Names set but never read, with where they were set.
   std::vector<std::pair<std::string, std::string>> Unused() const;
   std::vector<std::string> Names() const;
+  /// Every parameter read with Get (declared), in declaration order, with its effective
+  /// value and origin. Read-only: for reports, after the component is constructed.
+  std::vector<DeclaredParameter> Declared() const { return declared_; }
 
  private:
   struct Entry {
     ParameterValue value;
     std::string where;
+    ParameterOrigin origin = ParameterOrigin::kProgram;
     mutable bool used = false;
   };
   std::map<std::string, Entry> values_;
+  // Filled by Get (const: declaring reads the set); a later Get of the same name replaces.
+  mutable std::vector<DeclaredParameter> declared_;
 };
 
 /// The type's name as the launch config would write it ("double", "string", ...).
