@@ -174,9 +174,25 @@ void DdsInspector::Subscribe(const std::string& ros_topic, const std::string& ty
   ts.register_type(impl_->participant);
   impl_->topic = impl_->participant->create_topic(RosTopicToDds(ros_topic), type_name, dds::TOPIC_QOS_DEFAULT);
   if (!impl_->topic) throw std::runtime_error("cannot create topic " + ros_topic);
+  // Best effort and volatile match any writer. When every writer seen is reliable and
+  // transient-local (a latched topic), ask for the same, so the writers' history (the
+  // latched sample, perhaps published long before) reaches this reader too.
+  bool latched = false;
+  {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    const std::string dds_name = RosTopicToDds(ros_topic);
+    for (const auto& [guid, e] : impl_->endpoints) {
+      if (!e.writer || e.topic != dds_name) continue;
+      if (!e.transient_local || !e.reliable) {
+        latched = false;
+        break;
+      }
+      latched = true;
+    }
+  }
   dds::DataReaderQos rqos = dds::DATAREADER_QOS_DEFAULT;
-  rqos.reliability().kind = dds::BEST_EFFORT_RELIABILITY_QOS;
-  rqos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
+  rqos.reliability().kind = latched ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
+  rqos.durability().kind = latched ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
   rqos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
   rqos.history().depth = 10;
   rqos.data_sharing().off();

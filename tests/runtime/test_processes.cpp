@@ -332,3 +332,72 @@ TEST(Processes, SampleFromAnotherProcessCarriesThatProcesssWriterGuid) {
   }
   ctx.Stop();
 }
+
+namespace {
+
+std::string LatchedTalkerConfig(int domain, int seq) {
+  return fmt::format(R"(launch:
+  - dds: {{domain_id: {}, transports: [shm, udpv4]}}
+  - node_container:
+      name: camera_host
+      composable_node:
+        - pkg: footfall_test_components
+          plugin: footfall::test::LatchedTalker
+          name: latched
+          param:
+            - {{name: seq, value: {}}}
+)",
+                     domain, seq);
+}
+
+}  // namespace
+
+TEST(Processes, LatchedSampleReachesAReaderInAnotherProcessStartedAfterThePublish) {
+  const std::string dir = ft::TempDir("latched_remote");
+  ft::WriteFile(dir + "/talker.yaml", LatchedTalkerConfig(52, 7));
+  ft::ChildProcess talker({kFootfall, "run", dir + "/talker.yaml", "--duration", "60"}, dir + "/talker.log");
+  // The sample is published in the talker's constructor; only then does this reader exist.
+  ASSERT_TRUE(WaitFor([&] { return talker.Output().find("published latched plan 7") != std::string::npos; }, 30))
+      << talker.Output();
+  fr::ContextOptions o;
+  o.dds.domain_id = 52;
+  fr::Context ctx(o);
+  fr::ComponentOptions co;
+  co.context = &ctx;
+  co.name = "late_reader";
+  fr::Component c(co);
+  std::mutex mutex;
+  std::vector<std::shared_ptr<const FootstepPlan>> got;
+  auto sub = c.create_subscription<FootstepPlan>("/test/latched", fr::QosProfile::Latched(),
+                                                 [&](const std::shared_ptr<const FootstepPlan>& p) {
+                                                   std::lock_guard<std::mutex> lock(mutex);
+                                                   got.push_back(p);
+                                                 });
+  ctx.Start();
+  ASSERT_TRUE(WaitFor(
+      [&] {
+        std::lock_guard<std::mutex> lock(mutex);
+        return !got.empty();
+      },
+      30))
+      << talker.Output();
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // a second copy would show by now
+  std::lock_guard<std::mutex> lock(mutex);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(ft::PlanDigest(*got[0]), ft::PlanDigest(ft::MakePlan(7)));
+  ctx.Stop();
+}
+
+TEST(Processes, TopicEchoPrintsALatchedSamplePublishedBeforeItStarted) {
+  const std::string dir = ft::TempDir("latched_echo");
+  ft::WriteFile(dir + "/talker.yaml", LatchedTalkerConfig(53, 9));
+  ft::ChildProcess talker({kFootfall, "run", dir + "/talker.yaml", "--duration", "60"}, dir + "/talker.log");
+  ASSERT_TRUE(WaitFor([&] { return talker.Output().find("published latched plan 9") != std::string::npos; }, 30))
+      << talker.Output();
+  ft::ChildProcess echo({kFootfall, "topic", "echo", "/test/latched", "--domain", "53", "--count", "1", "--wait", "20",
+                         "--timeout", "20"},
+                        dir + "/echo.log");
+  ASSERT_TRUE(echo.Wait(45)) << echo.Output();
+  EXPECT_EQ(echo.exit_code(), 0) << echo.Output() << "\ntalker:\n" << talker.Output();
+  EXPECT_NE(echo.Output().find("request_seq: 9"), std::string::npos) << echo.Output();
+}

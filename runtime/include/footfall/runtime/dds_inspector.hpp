@@ -40,7 +40,8 @@ class DdsInspector {
   std::vector<DiscoveredTopic> Topics() const;
 
   /// Subscribes to `ros_topic` with type `type_name` (best effort, volatile, so it matches
-  /// any writer); `on_sample` gets each serialized payload (encapsulation header included)
+  /// any writer; reliable and transient-local when every writer seen so far is, so a
+  /// latched sample published earlier arrives too); `on_sample` gets each serialized payload (encapsulation header included)
   /// and its source timestamp in ns. One subscription at a time.
   void Subscribe(const std::string& ros_topic, const std::string& type_name,
                  std::function<void(const std::vector<std::uint8_t>&, std::int64_t)> on_sample);

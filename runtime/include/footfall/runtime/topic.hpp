@@ -47,7 +47,7 @@ struct SubscriptionOptions {
 /// Counters a topic keeps, for `topic info` and tests.
 struct TopicCounters {
   std::uint64_t published = 0;        ///< samples published in this process
-  std::uint64_t sent_to_dds = 0;      ///< of those, written to DDS (a remote reader existed)
+  std::uint64_t sent_to_dds = 0;      ///< of those, written to DDS (a remote reader existed, or latched)
   std::uint64_t received_from_dds = 0;
   std::uint64_t dds_write_failures = 0;
 };
@@ -261,7 +261,10 @@ class TopicEntry final : public TopicEntryBase {
     }
     DeliverLocal(msg, info);
     DdsWriter* w = writer_raw_.load(std::memory_order_acquire);
-    if (w != nullptr && w->remote_readers() > 0) {
+    // A latched (transient-local) sample goes to DDS even with no remote reader yet: the
+    // DataWriter's own history then serves readers in other processes that match later
+    // (CameraInfo is published once, in the camera's constructor, before any mapper).
+    if (w != nullptr && (keep_last || w->remote_readers() > 0)) {
       if (w->Write(msg.get()))
         sent_.fetch_add(1, std::memory_order_relaxed);
       else
