@@ -9,7 +9,8 @@ add_library(footfall_planning STATIC
   src/foothold_adjustment.cpp
   src/safety_score.cpp
   src/footstep_tree.cpp
-  src/footstep_planner.cpp)
+  src/footstep_planner.cpp
+  src/replan_policy.cpp)
 target_include_directories(footfall_planning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(footfall_planning PUBLIC footfall_terrain Eigen3::Eigen)
 

@@ -1,7 +1,12 @@
 // The `footstep_planner` component (vision host, paper Sec. V): answers FootstepRequest on
 // /planning/request with FootstepPlan on /planning/footsteps from the newest TerrainMap,
-// and when a new map makes the active landing step or the next steps invalid, pushes a
-// revised plan unasked (the paper's on-the-fly replanning).
+// and assesses the plan being walked on every new map (FootstepPlanner::AssessPlan); when
+// the ReplanPolicy (the core's, replan_policy.hpp) says so, it pushes a revised plan unasked
+// (the paper's on-the-fly replanning). The decision is the core's; this file translates.
+//
+// FootstepPlan.stance is the stance foot the steps are relative to, in the plan's own frame
+// (frame_id "stance_foot"): always the identity pose, with the stance foot's side (and
+// region_id -1: the sole is not a planned step), so a reader never sees a zero quaternion.
 //
 // Frames (DESIGN.md "Frames"): the map is the levelled base at the depth frame's stamp;
 // the request's stance foot is relative to the levelled base at the request's stamp. The
@@ -14,6 +19,7 @@
 #include "footfall/mapping/pose_interpolation.hpp"
 #include "footfall/msg_conversion/geometry.hpp"
 #include "footfall/planning/footstep_planner.hpp"
+#include "footfall/planning/replan_policy.hpp"
 #include "footfall/runtime/component_registry.hpp"
 #include "map_conversion.hpp"
 
@@ -80,16 +86,28 @@ class FootstepPlannerComponent : public runtime::Component {
     double_support_s_ = declare_parameter<double>("double_support_s", 0.2, {"double support after each step, s", 0.05, 2.0});
     swing_height_ = declare_parameter<double>("swing_height", 0.05, {"clearance over the higher foothold, m", 0.0, 0.3});
     pose_tolerance_s_ = declare_parameter<double>("pose_tolerance_s", 0.05, {"VIO pose this close to a stamp, s", 1e-3, 1.0});
-    min_revision_lead_s_ = declare_parameter<double>(
-        "min_revision_lead_s", 0.15, {"no revision of the landing step this close to its touchdown, s (the controller refuses them)", 0.0, 2.0});
-    replan_window_s_ = declare_parameter<double>("replan_window_s", 1.5, {"a plan is checked against new maps this long, s", 0.0, 10.0});
+    vio_frame_ = declare_parameter<std::string>("vio_frame_id", "vio_odom", {"frame of /vio/pose (the vio component's odometry frame)", {}, {}, {}});
+    // Every threshold of the replan policy under its field name, with the range the core
+    // validates (one table, VisitReplanPolicyOptions).
+    ReplanPolicyOptions rp;
+    VisitReplanPolicyOptions(&rp, [this](const char* name, auto& field, auto lo, auto hi, const char* what) {
+      using T = std::decay_t<decltype(field)>;
+      field = declare_parameter<T>(name, field, {what, static_cast<double>(lo), static_cast<double>(hi)});
+    });
     planner_ = std::make_unique<FootstepPlanner>(o);  // validates the options
+    policy_ = std::make_unique<ReplanPolicy>(rp);
 
     plan_pub_ = create_publisher<footfall::msg::FootstepPlan>("/planning/footsteps", QosProfile::Reliable(4), 8);
     map_sub_ = create_subscription<footfall::msg::TerrainMap>(
         "/terrain/map", QosProfile::Reliable(1), [this](const std::shared_ptr<const footfall::msg::TerrainMap>& m) { OnMap(*m); });
     vio_sub_ = create_subscription<geometry_msgs::msg::PoseStamped>(
         "/vio/pose", QosProfile::BestEffort(10), [this](const std::shared_ptr<const geometry_msgs::msg::PoseStamped>& p) {
+          if (p->header().frame_id() != vio_frame_) {
+            if (++foreign_frame_poses_ % 100 == 1)
+              logger()->warn("VIO pose in frame '{}' refused ('{}' expected; {} so far)", p->header().frame_id(), vio_frame_,
+                             foreign_frame_poses_);
+            return;
+          }
           if (!mc::IsValid(p->pose())) {
             if (++bad_poses_ % 100 == 1) logger()->warn("VIO pose with NaN or a non-unit quaternion refused ({} so far)", bad_poses_);
             return;
@@ -120,16 +138,11 @@ class FootstepPlannerComponent : public runtime::Component {
   }
 
  private:
+  // What a revision needs besides the steps (which the policy holds, in the world frame).
   struct Active {
-    bool valid = false;
     std::uint32_t seq = 0, revision = 0;
-    double request_stamp = 0.0;
-    double touchdown_time = 0.0;  // when the landing step of the request touches down, s
-    Footstep stance_world;  // in the VIO world, levelled
-    std::array<Footstep, kMaxPlanSteps> steps_world{};
-    int n = 0;
     double command_vx = 0.0, command_vy = 0.0;  // world frame
-    int max_steps = 0;
+    int max_steps = 0;                           // the request's, 0 = planner default
   };
 
   void OnMap(const footfall::msg::TerrainMap& m) {
@@ -165,7 +178,9 @@ class FootstepPlannerComponent : public runtime::Component {
     auto reject = [&](const std::string& why) {
       ++rejected_;
       logger()->warn("request {} rejected: {}", r.seq(), why);
-      Publish(r.seq(), 0, false, kMsgRejected, why, nullptr, 0, Eigen::Isometry3d::Identity(), {});
+      policy_->Stop();  // the controller walks no plan of ours now
+      Publish(r.seq(), 0, false, kMsgRejected, why, nullptr, 0, Eigen::Isometry3d::Identity(), {},
+              r.stance().side() == 1 ? Side::kRight : Side::kLeft);
     };
     if (r.header().frame_id() != "base_level") return reject("frame '" + r.header().frame_id() + "' (base_level expected)");
     if (!Finite(r.stance()) || r.stance().side() > 1) return reject("stance foot has NaN, a non-unit quaternion or a bad side");
@@ -190,80 +205,124 @@ class FootstepPlannerComponent : public runtime::Component {
     req.max_steps = r.max_steps();
     PlanResult result;
     planner_->Plan(req, map_, &result);
-    Answer(r.seq(), 0, false, req, stance_map, result);
-    active_.valid = result.status == PlanStatus::kOk;
+    Answer(r.seq(), 0, false, req.stance.side, stance_map, result);
     active_.seq = r.seq();
     active_.revision = 0;
-    active_.request_stamp = t_req;
-    active_.touchdown_time = t_req + (std::isfinite(r.time_to_touchdown_s()) ? r.time_to_touchdown_s() : 0.0);
-    active_.stance_world = StepOf(world_T_map_ * stance_map, req.stance.side, req.stance);
-    active_.n = result.num_steps;
-    for (int i = 0; i < result.num_steps; ++i)
-      active_.steps_world[i] = StepOf(world_T_map_ * PoseOf(result.steps[i]), result.steps[i].side, result.steps[i]);
     const Eigen::Vector3d vw = world_T_map_.linear() * Eigen::Vector3d(req.command_vx, req.command_vy, 0);
     active_.command_vx = vw.x();
     active_.command_vy = vw.y();
     active_.max_steps = req.max_steps;
-  }
-
-  // A new map: is the plan being walked still valid on it? If not, replan from the same
-  // stance foot and push the revision unasked.
-  void CheckActivePlan() {
-    if (!active_.valid) return;
-    if (mc::FromTimeMsg(map_stamp_msg_) - active_.request_stamp > replan_window_s_) {
-      active_.valid = false;
+    if (result.status != PlanStatus::kOk) {
+      policy_->Stop();
       return;
     }
-    const Eigen::Isometry3d map_T_world = world_T_map_.inverse();
-    const Footstep stance = StepOf(map_T_world * PoseOf(active_.stance_world), active_.stance_world.side, active_.stance_world);
+    WalkedPlan w;
+    w.stance = StepOf(world_T_map_ * stance_map, req.stance.side, req.stance);
+    w.n = result.num_steps;
+    for (int i = 0; i < result.num_steps; ++i) w.steps[i] = ToWorld(result.steps[i]);
+    w.planned_at_s = t_req;
+    w.step_period_s = single_support_s_ + double_support_s_;
+    // From standing (no swing under way) the controller reports no touchdown time; the
+    // first step then lands after a double and a single support.
+    const double ttd = std::isfinite(r.time_to_touchdown_s()) ? r.time_to_touchdown_s() : 0.0;
+    w.first_touchdown_s = t_req + (ttd > 0.0 ? ttd : w.step_period_s);
+    policy_->Start(w);
+  }
+
+  Footstep ToWorld(const Footstep& map_step) const {
+    return StepOf(world_T_map_ * PoseOf(map_step), map_step.side, map_step);
+  }
+  Footstep ToMap(const Footstep& world_step) const {
+    return StepOf(world_T_map_.inverse() * PoseOf(world_step), world_step.side, world_step);
+  }
+
+  // A new map: assess the plan being walked on it, let the policy decide, and revise from
+  // the step it names, keeping the steps before it (landed, or too near touchdown).
+  void CheckActivePlan() {
+    if (!policy_->active()) return;
+    const double t = mc::FromTimeMsg(map_stamp_msg_);
+    const WalkedPlan& w = policy_->plan();
+    const Footstep stance = ToMap(w.stance);
     std::array<Footstep, kMaxPlanSteps> steps{};
-    for (int i = 0; i < active_.n; ++i)
-      steps[i] = StepOf(map_T_world * PoseOf(active_.steps_world[i]), active_.steps_world[i].side, active_.steps_world[i]);
-    const PlanCheck check = planner_->CheckPlan(stance, steps.data(), active_.n, map_);
-    if (logger()->should_log(spdlog::level::debug)) {
-      const auto at = map_.grid.At(steps[0].x, steps[0].y);
-      logger()->debug("map at {:.3f} s: plan {} rev {} {} (first invalid {}), landing ({:.3f}, {:.3f}): region {}, edge {:.3f} m",
-                      mc::FromTimeMsg(map_stamp_msg_), active_.seq, active_.revision, check.valid ? "valid" : "invalid",
-                      check.first_invalid, steps[0].x, steps[0].y, at.region, at.edge_distance);
-    }
-    if (check.valid) return;
-    // Near touchdown the landing step slides under the robot, out of the camera's view, and
-    // would look invalid; the controller could not take a change that late anyway.
-    if (check.first_invalid == 0 && mc::FromTimeMsg(map_stamp_msg_) > active_.touchdown_time - min_revision_lead_s_) return;
+    for (int i = 0; i < w.n; ++i) steps[i] = ToMap(w.steps[i]);
+    planner_->AssessPlan(stance, steps.data(), w.n, map_, &assessment_);
+    const ReplanDecision d = policy_->Decide(t, assessment_);
+    if (logger()->should_log(spdlog::level::debug)) LogAssessment(t, d, w);
+    if (d.held_by_lead) ++held_by_lead_;
+    if (d.action != ReplanAction::kRevise) return;
+
+    // Replan from step f on, from the step before it (the stance foot for f = 0).
+    const int f = d.replan_from;
+    const int wanted_total = active_.max_steps > 0 ? active_.max_steps : planner_->options().max_steps;
+    const int wanted = std::min(std::max(wanted_total - f, planner_->options().min_steps), kMaxPlanSteps - f);
+    if (wanted < planner_->options().min_steps) return;  // no room left in a FootstepPlan
     PlanRequest req;
-    req.stance = stance;
-    const Eigen::Vector3d v = map_T_world.linear() * Eigen::Vector3d(active_.command_vx, active_.command_vy, 0);
+    req.stance = f == 0 ? stance : steps[f - 1];
+    const Eigen::Vector3d v = world_T_map_.linear().transpose() * Eigen::Vector3d(active_.command_vx, active_.command_vy, 0);
     req.command_vx = v.x();
     req.command_vy = v.y();
-    req.time_s = mc::FromTimeMsg(map_stamp_msg_);
-    req.max_steps = active_.max_steps;
-    PlanResult result;
-    planner_->Replan(req, steps.data(), active_.n, map_, &result);
-    ++revisions_;
-    logger()->info("map at {:.3f} s invalidates step {} of plan {}: revision {} ({})", req.time_s, check.first_invalid,
-                   active_.seq, active_.revision + 1, ToString(result.status));
-    Answer(active_.seq, ++active_.revision, true, req, PoseOf(stance), result);
-    if (result.status != PlanStatus::kOk) {
-      active_.valid = false;
+    req.time_s = t;
+    req.max_steps = wanted;
+    planner_->Replan(req, steps.data() + f, w.n - f, map_, &replanned_, 0);
+    if (replanned_.status == PlanStatus::kOk && d.reason == ReplanReason::kScoreDrop &&
+        replanned_.steps[0].safety <= assessment_.steps[f].safety) {
+      // The drop is real but this map offers no safer landing: keep walking, and measure
+      // further drops from here.
+      ++score_drop_kept_;
+      policy_->Rebaseline(f, assessment_);
+      logger()->debug("map at {:.3f} s: plan {} landing score {:.3f} (planned {:.3f}), no safer landing ({:.3f}): kept", t,
+                      active_.seq, assessment_.steps[f].safety, w.steps[f].safety, replanned_.steps[0].safety);
       return;
     }
-    active_.n = result.num_steps;
-    for (int i = 0; i < result.num_steps; ++i)
-      active_.steps_world[i] = StepOf(world_T_map_ * PoseOf(result.steps[i]), result.steps[i].side, result.steps[i]);
+    // The whole plan for the message: the kept steps, then the new ones.
+    revised_ = replanned_;
+    if (replanned_.status == PlanStatus::kOk) {
+      for (int i = 0; i < f; ++i) revised_.steps[i] = steps[i];
+      for (int i = 0; i < replanned_.num_steps; ++i) revised_.steps[f + i] = replanned_.steps[i];
+      revised_.num_steps = f + replanned_.num_steps;
+    }
+    ++revisions_;
+    ++revisions_by_reason_[static_cast<std::size_t>(d.reason)];
+    logger()->info("map at {:.3f} s: revision {} of plan {} from step {} ({}: step {} {}, overhang {:.3f} m, score {:.3f} of {:.3f}): {}",
+                   t, active_.revision + 1, active_.seq, f, ToString(d.reason), f, ToString(d.why), assessment_.steps[f].overhang_m,
+                   assessment_.steps[f].safety, w.steps[f].safety, ToString(replanned_.status));
+    Answer(active_.seq, ++active_.revision, true, w.stance.side, PoseOf(stance), revised_);
+    if (replanned_.status != PlanStatus::kOk) {
+      policy_->Stop();
+      return;
+    }
+    std::array<Footstep, kMaxPlanSteps> world{};
+    for (int i = 0; i < f; ++i) world[i] = w.steps[i];  // unchanged, with their planned scores
+    for (int i = f; i < revised_.num_steps; ++i) world[i] = ToWorld(revised_.steps[i]);
+    policy_->Revised(world.data(), revised_.num_steps);
   }
 
-  void Answer(std::uint32_t seq, std::uint32_t revision, bool unsolicited, const PlanRequest& req,
+  // One line per map: what the new map says about each step of the walked plan.
+  void LogAssessment(double t, const ReplanDecision& d, const WalkedPlan& w) const {
+    std::string per_step;
+    for (int i = 0; i < assessment_.n; ++i) {
+      const StepAssessment& s = assessment_.steps[i];
+      per_step += fmt::format(" | {}{} {} oh {:.3f} sc {:.3f}/{:.3f} td {:+.3f}", i, i == d.next_landing ? "*" : "",
+                              s.valid() ? "ok" : ToString(s.why), s.overhang_m, s.safety, w.steps[i].safety,
+                              policy_->TouchdownTime(i) - t);
+    }
+    logger()->debug("assess t {:.3f} plan {} rev {} -> {}{}{}{}", t, active_.seq, active_.revision, ToString(d.action),
+                    d.action == ReplanAction::kRevise ? fmt::format(" from {} ({})", d.replan_from, ToString(d.reason)) : "",
+                    d.held_by_lead ? fmt::format(" held by lead ({})", ToString(d.held_reason)) : "", per_step);
+  }
+
+  void Answer(std::uint32_t seq, std::uint32_t revision, bool unsolicited, Side stance_side,
               const Eigen::Isometry3d& stance_map, const PlanResult& result) {
     const std::uint8_t status = result.status == PlanStatus::kOk ? kMsgOk
                                 : result.status == PlanStatus::kNoFeasiblePlan ? kMsgNoFeasible : kMsgRejected;
     if (status != kMsgOk) logger()->warn("plan {} rev {}: {}: {}", seq, revision, ToString(result.status), result.Reason());
     Publish(seq, revision, unsolicited, status, status == kMsgOk ? "" : result.Reason(), result.steps.data(),
-            status == kMsgOk ? result.num_steps : 0, stance_map, result);
-    (void)req;
+            status == kMsgOk ? result.num_steps : 0, stance_map, result, stance_side);
   }
 
   void Publish(std::uint32_t seq, std::uint32_t revision, bool unsolicited, std::uint8_t status, const std::string& reason,
-               const Footstep* steps, int n, const Eigen::Isometry3d& stance_map, const PlanResult& result) {
+               const Footstep* steps, int n, const Eigen::Isometry3d& stance_map, const PlanResult& result,
+               Side stance_side) {
     auto p = plan_pub_->Borrow();
     p->header().stamp(mc::ToTimeMsg(now().seconds()));
     p->header().frame_id("stance_foot");
@@ -273,7 +332,12 @@ class FootstepPlannerComponent : public runtime::Component {
     p->status(status);
     p->reason(reason);
     p->map_stamp(map_stamp_msg_);
-    p->stance(footfall::msg::Footstep());
+    // The stance foot in its own frame: the identity pose, its side, no timing of its own.
+    footfall::msg::Footstep stance;
+    stance.side(static_cast<std::uint8_t>(stance_side));
+    stance.pose(mc::ToPoseMsg(Eigen::Isometry3d::Identity()));
+    stance.region_id(-1);
+    p->stance(stance);
     p->steps().clear();
     const Eigen::Isometry3d stance_inv = stance_map.inverse();
     for (int i = 0; i < n; ++i) {
@@ -299,9 +363,15 @@ class FootstepPlannerComponent : public runtime::Component {
   builtin_interfaces::msg::Time map_stamp_msg_;
   mapping::PoseBuffer poses_;
   Active active_;
+  std::unique_ptr<ReplanPolicy> policy_;
+  PlanAssessment assessment_;       // of the newest map (kept: no allocation per map)
+  PlanResult replanned_, revised_;  // Replan's answer, and the whole revised plan
   double single_support_s_ = 0.5, double_support_s_ = 0.2, swing_height_ = 0.05;
-  double pose_tolerance_s_ = 0.05, replan_window_s_ = 1.5, min_revision_lead_s_ = 0.15;
-  std::uint64_t rejected_ = 0, revisions_ = 0, bad_poses_ = 0;
+  double pose_tolerance_s_ = 0.05;
+  std::string vio_frame_ = "vio_odom";
+  std::uint64_t rejected_ = 0, revisions_ = 0, bad_poses_ = 0, foreign_frame_poses_ = 0;
+  std::uint64_t held_by_lead_ = 0, score_drop_kept_ = 0;  // revisions the policy held back
+  std::array<std::uint64_t, 5> revisions_by_reason_{};    // by ReplanReason
   double newest_pose_ = -1e300;  // newest VIO stamp, s
   std::shared_ptr<const footfall::msg::FootstepRequest> pending_;  // waiting for the VIO
   std::shared_ptr<runtime::Publisher<footfall::msg::FootstepPlan>> plan_pub_;

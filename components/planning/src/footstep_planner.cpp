@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "footfall/planning/foot_frame.hpp"
+#include "footfall/planning/grid_lookup.hpp"
 
 namespace footfall::planning {
 namespace {
@@ -350,22 +351,25 @@ PlanStatus FootstepPlanner::Plan(const PlanRequest& request, const terrain::Step
   return out->status;
 }
 
+Validity FootstepPlanner::CheckStep(const Footstep& prev, const Footstep& step,
+                                    const terrain::SteppableGeometry& map, Footstep* tested) const {
+  *tested = step;
+  if (!region_.Contains(prev, step)) return Validity::kOutOfReach;
+  Validity v = validity_.Test(tested, Heading::Of(step.yaw), prev, Heading::Of(prev.yaw), map,
+                              options_.min_edge_distance - options_.replan_edge_slack);
+  if (v == Validity::kValid && std::abs(tested->z - step.z) > options_.replan_height_tolerance) {
+    v = Validity::kSurfaceMoved;
+  }
+  return v;
+}
+
 PlanCheck FootstepPlanner::CheckPlan(const Footstep& stance, const Footstep* steps, int n,
                                      const terrain::SteppableGeometry& map) const {
   PlanCheck c;
   const Footstep* prev = &stance;
   for (int i = 0; i < n; ++i) {
-    Footstep q = steps[i];
-    Validity v = Validity::kValid;
-    if (!region_.Contains(*prev, q)) {
-      v = Validity::kOutOfReach;
-    } else {
-      v = validity_.Test(&q, Heading::Of(q.yaw), *prev, Heading::Of(prev->yaw), map,
-                         options_.min_edge_distance - options_.replan_edge_slack);
-      if (v == Validity::kValid && std::abs(q.z - steps[i].z) > options_.replan_height_tolerance) {
-        v = Validity::kSurfaceMoved;
-      }
-    }
+    Footstep q;
+    const Validity v = CheckStep(*prev, steps[i], map, &q);
     if (v != Validity::kValid) {
       c.valid = false;
       c.first_invalid = i;
@@ -377,8 +381,64 @@ PlanCheck FootstepPlanner::CheckPlan(const Footstep& stance, const Footstep* ste
   return c;
 }
 
+double FootstepPlanner::Overhang(const Footstep& step, const terrain::SteppableGeometry& map) const {
+  // The sole shrunk by `inset` on every side, sampled at the validity points scaled toward
+  // the centre; a point is carried by any steppable cell at the planned height (region ids
+  // are ignored: they are per map). A point outside the map's grid was not seen and counts
+  // as carried: a landing sliding out of the camera's view is not a stone moving away. The first inset at which every point is carried is the
+  // overhang; 5 mm steps (half a map cell) up to half the sole's width.
+  const terrain::TerrainGrid& grid = map.grid;
+  const GridLookup lookup(grid);
+  const Heading h = Heading::Of(step.yaw);
+  const double half_l = 0.5 * options_.foot.length, half_w = 0.5 * options_.foot.width;
+  const double tol = options_.replan_height_tolerance;
+  constexpr double kStep = 0.005;
+  const int levels = static_cast<int>(std::floor(half_w / kStep + 1e-9));
+  for (int k = 0; k <= levels; ++k) {
+    const double inset = k * kStep;
+    const double sx = std::max(0.0, half_l - inset) / half_l, sy = std::max(0.0, half_w - inset) / half_w;
+    bool carried = true;
+    for (const TestPoints::Point& p : points_.validity()) {
+      const double px = p.x * sx, py = p.y * sy;
+      const int i = lookup.Index(step.x + h.c * px - h.s * py, step.y + h.s * px + h.c * py);
+      if (i < 0) continue;  // outside the map: not seen, no evidence either way
+      const std::size_t idx = static_cast<std::size_t>(i);
+      const float z = grid.surface_z[idx];
+      if (grid.region[idx] == terrain::TerrainGrid::kNoRegion || !std::isfinite(z) ||
+          std::abs(static_cast<double>(z) - step.z) > tol) {
+        carried = false;
+        break;
+      }
+    }
+    if (carried) return inset;
+  }
+  return half_w;
+}
+
+void FootstepPlanner::AssessPlan(const Footstep& stance, const Footstep* steps, int n,
+                                 const terrain::SteppableGeometry& map, PlanAssessment* out) const {
+  out->n = std::clamp(n, 0, kMaxPlanSteps);
+  out->first_invalid = -1;
+  const Footstep* prev = &stance;
+  for (int i = 0; i < out->n; ++i) {
+    StepAssessment& a = out->steps[static_cast<std::size_t>(i)];
+    Footstep q;
+    a.why = CheckStep(*prev, steps[i], map, &q);
+    if (a.why != Validity::kValid && out->first_invalid < 0) out->first_invalid = i;
+    a.overhang_m = Overhang(steps[i], map);
+    // Eq. 2 on the region the new map has under the sole centre (the step's own when valid).
+    if (a.why != Validity::kValid) {
+      const int c = GridLookup(map.grid).Index(q.x, q.y);
+      q.region = c < 0 ? terrain::TerrainGrid::kNoRegion : map.grid.region[static_cast<std::size_t>(c)];
+    }
+    a.safety = q.region < 0 ? 0.0 : safety_.Score(q, map);
+    prev = &steps[i];
+  }
+}
+
 PlanStatus FootstepPlanner::Replan(const PlanRequest& request, const Footstep* previous, int n,
-                                   const terrain::SteppableGeometry& map, PlanResult* out) {
+                                   const terrain::SteppableGeometry& map, PlanResult* out,
+                                   int replan_from) {
   const double t0 = NowUs();
   ResetResult(out);
   if (!ValidateRequest(request, map, out->reason.data(), out->reason.size())) {
@@ -388,7 +448,12 @@ PlanStatus FootstepPlanner::Replan(const PlanRequest& request, const Footstep* p
   }
   const int wanted = request.max_steps > 0 ? request.max_steps : options_.max_steps;
   n = std::clamp(n, 0, kMaxPlanSteps);
-  const PlanCheck check = CheckPlan(request.stance, previous, n, map);
+  PlanCheck check = CheckPlan(request.stance, previous, n, map);
+  if (replan_from >= 0 && replan_from < n && (check.valid || replan_from < check.first_invalid)) {
+    check.valid = false;  // asked to replan from a step that still stands
+    check.first_invalid = replan_from;
+    check.why = Validity::kValid;
+  }
   // The steps that still stand, re-scored on the new map (their region ids are per map).
   int kept = check.valid ? n : check.first_invalid;
   kept = std::min(kept, wanted);
@@ -426,9 +491,10 @@ PlanStatus FootstepPlanner::Replan(const PlanRequest& request, const Footstep* p
   if (out->num_steps < options_.min_steps) {
     const Validity most = MostRejections(*out);
     Format(out->reason.data(), out->reason.size(),
-           "no feasible plan on the new map: step %d of the previous plan is invalid (%s) and "
+           "no feasible plan on the new map: step %d of the previous plan is %s (%s) and "
            "the best new path has %d step(s), at least %d needed (%d samples; most rejected: %s)",
-           out->first_invalid, ToString(check.why), out->num_steps, options_.min_steps,
+           out->first_invalid, check.why == Validity::kValid ? "to be replanned" : "invalid",
+           check.why == Validity::kValid ? "asked" : ToString(check.why), out->num_steps, options_.min_steps,
            out->samples, ToString(most));
     out->num_steps = 0;
     out->status = PlanStatus::kNoFeasiblePlan;

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "footfall/planning/foothold_adjustment.hpp"
+#include "footfall/planning/plan_assessment.hpp"
 #include "footfall/planning/footstep.hpp"
 #include "footfall/planning/footstep_tree.hpp"
 #include "footfall/planning/planner_options.hpp"
@@ -90,14 +91,22 @@ class FootstepPlanner {
   PlanCheck CheckPlan(const Footstep& stance, const Footstep* steps, int n,
                       const terrain::SteppableGeometry& map) const;
 
+  /// Every step of `steps[0..n)` on `map`, each from its planned predecessor (`stance` for
+  /// step 0): CheckPlan's verdict, the sole's overhang (PlanAssessment) and its Eq. 2 term,
+  /// for the ReplanPolicy. Does not modify anything, never allocates.
+  void AssessPlan(const Footstep& stance, const Footstep* steps, int n,
+                  const terrain::SteppableGeometry& map, PlanAssessment* out) const;
+
   /// On-the-fly replanning (Sec. VI-B) for a new map: if `previous[0..n)` is still valid
   /// (CheckPlan), `*out` gets it back unchanged (revised = false). Otherwise, keeping the
   /// stance foot request.stance, the valid steps before the first invalid one are kept and
   /// the rest replanned from the last kept step; if that fails, everything is replanned
   /// from the stance foot (a revised landing step). out->revised = true, out->first_invalid
   /// says which step failed. Request validation as in Plan.
+  /// `replan_from` >= 0 replans from that step even if it is still valid (the ReplanPolicy's
+  /// score drop): the steps before min(replan_from, first invalid) are kept.
   PlanStatus Replan(const PlanRequest& request, const Footstep* previous, int n,
-                    const terrain::SteppableGeometry& map, PlanResult* out);
+                    const terrain::SteppableGeometry& map, PlanResult* out, int replan_from = -1);
 
   /// Validates a request against a map (the checks listed at Plan). Returns true when it is
   /// acceptable; otherwise writes the reason into `reason` (NUL-terminated, truncated).
@@ -130,6 +139,12 @@ class FootstepPlanner {
   void RefinePath(const Footstep& root, Footstep* steps, int n, const Direction& d,
                   const terrain::SteppableGeometry& map);
   double ForwardTerm(const Footstep& support, const Footstep& step, const Direction& d) const;
+  /// CheckPlan's test of one step from its predecessor; `tested` gets the step with the new
+  /// map's z and region.
+  Validity CheckStep(const Footstep& prev, const Footstep& step,
+                     const terrain::SteppableGeometry& map, Footstep* tested) const;
+  /// PlanAssessment::overhang_m of one step.
+  double Overhang(const Footstep& step, const terrain::SteppableGeometry& map) const;
 
   PlannerOptions options_;
   TestPoints points_;
