@@ -17,6 +17,7 @@ launch:
           description: "terrain_mapper: steppable, forbid_lowest or forbid_at_height; the stepping stones forbid the floor"}
   - arg: {name: walk_speed, default: 0.3, description: "walking_controller: forward speed, m/s"}
   - arg: {name: seed, default: 1, description: "noise seed of depth_camera and vio (the robot's own is its scenario's seed + trial)"}
+  - arg: {name: trial, default: 0, description: "robot: trial index, its sensor noise seed is the scenario's seed + trial"}
   - arg: {name: realtime, default: true,
           description: "robot: its own 500 Hz wall-clock loop drives simulated time (false: a lock-step driver does)"}
   - arg: {name: planner_time_budget_us, default: 1500,
@@ -58,6 +59,7 @@ launch:
           param:
             - {name: scenario, value: $(var scenario)}
             - {name: realtime, value: $(var realtime)}
+            - {name: trial, value: $(var trial)}
             - {name: world_rate_hz, value: 200.0}
         - pkg: footfall_control_components
           plugin: footfall::control::WalkingControllerComponent

@@ -126,6 +126,19 @@ TEST(PlanGate, StaleFutureAndOldMapStampsAreRefused) {
   EXPECT_TRUE(gate.Admit(Plan(2, 0, Writer(1), 10.0), 10.01));
 }
 
+// The adapter checks a plan's content after the gate: a plan refused there is never
+// committed, so the same request and revision with good content still passes.
+TEST(PlanGate, OnlyCommittedPlansBindAndAdvanceTheOrder) {
+  PlanGate gate;
+  gate.NoteRequest(1);
+  ASSERT_TRUE(gate.Check(Plan(1, 0, Writer(1), 1.0), 1.0));
+  EXPECT_FALSE(gate.bound());
+  ASSERT_TRUE(gate.Check(Plan(1, 0, Writer(2), 1.0), 1.0)) << "nothing is bound before a commit";
+  gate.Commit(Plan(1, 0, Writer(2), 1.0), 1.0);
+  EXPECT_EQ(gate.planner(), Writer(2));
+  EXPECT_EQ(gate.Check(Plan(1, 0, Writer(2), 1.1), 1.1).verdict, GateResult::kIgnore);
+}
+
 TEST(PlanGate, ResetForgetsTheBinding) {
   PlanGate gate;
   gate.NoteRequest(1);

@@ -306,7 +306,8 @@ TEST(WalkingController, LateAnswerDropsTheStepsAlreadyLanded) {
   });
   ASSERT_TRUE(asked);
   // Step 1 has landed meanwhile. Answer relative to the request's stance (left foot at x =
-  // 0.21): right at +0.21 (landed), left at +0.42 moved 5 cm out, right at +0.63.
+  // 0.21): right at +0.21 (landed), left at +0.42, right at +0.63; a step that has not
+  // started its swing is moved 5 cm out.
   ASSERT_GE(loop.controller.buffer().completed_steps(), 2);
   ASSERT_LT(loop.controller.buffer().completed_steps(), 4);
   const int landed_since = loop.controller.buffer().completed_steps() - 1;
@@ -317,7 +318,7 @@ TEST(WalkingController, LateAnswerDropsTheStepsAlreadyLanded) {
     steps[i].pose.position = Eigen::Vector3d(0.21 * (i + 1), side == Side::kRight ? -0.2 : 0.0, 0.0);
     side = Other(side);
   }
-  steps[1].pose.position.y() += 0.05;
+  steps[landed_since + 1].pose.position.y() += steps[landed_since + 1].side == Side::kLeft ? 0.05 : -0.05;  // not yet swinging
   const ChangeResult r = loop.controller.SetPlanFromRequest(req.seq, steps, 4, loop.t);
   ASSERT_TRUE(r) << r.reason;
   EXPECT_EQ(loop.controller.buffer().size(), 4 - landed_since);

@@ -278,12 +278,13 @@ TEST(LaunchArguments, DefaultGraphDeclaresTheRunSettingsAsArguments) {
   }
   const auto given = fr::LoadLaunchConfig(file, {{"scenario", "flat.yaml"}, {"floor_policy", "steppable"},
                                                  {"walk_speed", "0.2"}, {"seed", "5"}, {"realtime", "false"},
-                                                 {"planner_time_budget_us", "1e7"}});
+                                                 {"planner_time_budget_us", "1e7"}, {"trial", "3"}});
   EXPECT_EQ(param(given, "robot", "scenario"), "flat.yaml");
   EXPECT_EQ(param(given, "terrain_mapper", "floor_policy"), "steppable");
   EXPECT_DOUBLE_EQ(number(given, "walking_controller", "walk_speed"), 0.2);
   EXPECT_DOUBLE_EQ(number(given, "depth_camera", "seed"), 5);
   EXPECT_DOUBLE_EQ(number(given, "vio", "seed"), 5);
   EXPECT_DOUBLE_EQ(number(given, "footstep_planner", "time_budget_us"), 1e7);
+  EXPECT_DOUBLE_EQ(number(given, "robot", "trial"), 3);
   for (const auto& a : given.args) EXPECT_EQ(a.Source(), "command line") << a.name;
 }

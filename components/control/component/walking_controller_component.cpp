@@ -159,12 +159,7 @@ class WalkingControllerComponent : public runtime::Component {
     {
       std::lock_guard<std::mutex> lock(mailbox_mutex_);
       gate_->NoteRequest(newest_request_.load(std::memory_order_acquire));
-      g = gate_->Admit(h, state_time_.load(std::memory_order_acquire));
-    }
-    if (g.first_bind || g.rebound) {
-      char id[48];
-      logger()->info("planner {}: writer {} answers request {}", g.first_bind ? "bound" : "changed (the old one was silent)",
-                     writer.Format(id), p.request_seq());
+      g = gate_->Check(h, state_time_.load(std::memory_order_acquire));
     }
     if (g.verdict == GateResult::kIgnore) {
       plans_ignored_.fetch_add(1, std::memory_order_relaxed);
@@ -177,6 +172,10 @@ class WalkingControllerComponent : public runtime::Component {
       return refuse(g.why.reason);
     }
     if (p.status() != 0) {
+      {
+        std::lock_guard<std::mutex> lock(mailbox_mutex_);
+        gate_->Commit(h, state_time_.load(std::memory_order_acquire));
+      }
       ++plans_failed_;
       logger()->warn("plan for request {} not usable: {} ({})", p.request_seq(),
                      p.status() == 1 ? "no feasible plan" : "rejected", p.reason());
@@ -213,7 +212,13 @@ class WalkingControllerComponent : public runtime::Component {
       f.double_support_s = s.double_support_s();
       f.swing_height = s.swing_height();
     }
+    if (g.first_bind || g.rebound) {
+      char id[48];
+      logger()->info("planner {}: writer {} answers request {}", g.first_bind ? "bound" : "changed (the old one was silent)",
+                     writer.Format(id), p.request_seq());
+    }
     std::lock_guard<std::mutex> lock(mailbox_mutex_);
+    gate_->Commit(h, state_time_.load(std::memory_order_acquire));
     if (mailbox_count_ == kMailboxSlots) {
       // The control thread has not taken the oldest: the newer plan supersedes it.
       mailbox_head_ = (mailbox_head_ + 1) % kMailboxSlots;

@@ -45,7 +45,7 @@ double PlanGate::silence_s(double now_s) const {
   return bound_ ? now_s - last_heard_s_ : std::numeric_limits<double>::infinity();
 }
 
-GateResult PlanGate::Admit(const PlanHeader& h, double now_s) {
+GateResult PlanGate::Check(const PlanHeader& h, double now_s) {
   GateResult r;
   auto refuse = [&r](GateResult::Verdict v, const ChangeResult& why) {
     r.verdict = v;
@@ -96,14 +96,19 @@ GateResult PlanGate::Admit(const PlanHeader& h, double now_s) {
   if (h.ok && (!std::isfinite(h.map_stamp_s) || now_s - h.map_stamp_s > options_.max_map_age_s))
     return refuse(GateResult::kRefuse, ChangeResult::Refuse("plan for request %u was built on a map %.3f s old (limit %.3f s)",
                                                             h.request_seq, now_s - h.map_stamp_s, options_.max_map_age_s));
-  // Passed: this writer is the planner, and this is the newest answer.
+  return r;
+}
+
+void PlanGate::Commit(const PlanHeader& h, double now_s) {
+  // This writer is the planner, and this is the newest answer.
+  if (!bound_ || h.writer != planner_) answered_ = false;  // a new planner: order starts anew
   bound_ = true;
   planner_ = h.writer;
   last_heard_s_ = now_s;
+  if (answered_ && (h.request_seq < newest_seq_ || (h.request_seq == newest_seq_ && h.revision <= newest_revision_))) return;
   answered_ = true;
   newest_seq_ = h.request_seq;
   newest_revision_ = h.revision;
-  return r;
 }
 
 }  // namespace footfall::control

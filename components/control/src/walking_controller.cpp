@@ -177,9 +177,11 @@ JointTargets WalkingController::Tick(const SensorInput& in, double t) {
 
   // The planner went quiet (or only sent what was refused): walk out the swinging step and
   // stop in double support on footholds that were planned; stay lost until a plan is taken.
-  if (options_.planner_timeout_s > 0.0 && unanswered_since_ >= 0.0 &&
+  // Once: truncating again on a later tick would drop the swinging step at its touchdown
+  // tick, before Advance() lands it.
+  if (!planner_lost_ && options_.planner_timeout_s > 0.0 && unanswered_since_ >= 0.0 &&
       t - unanswered_since_ > options_.planner_timeout_s) {
-    if (!buffer_.empty()) buffer_.Truncate(0, t);
+    buffer_.Truncate(0, t);
     planner_lost_ = true;
   }
 

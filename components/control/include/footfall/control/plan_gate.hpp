@@ -74,8 +74,18 @@ class PlanGate {
 
   /// The controller made request `seq` (sequence numbers grow by one per request).
   void NoteRequest(std::uint32_t seq) { if (seq > newest_request_) newest_request_ = seq; }
-  /// Checks `h` at controller time now_s and, when it passes, records it (binding, order).
-  GateResult Admit(const PlanHeader& h, double now_s);
+  /// Checks `h` at controller time now_s. Changes nothing but the bound planner's
+  /// liveness (any answer of it shows it is alive).
+  GateResult Check(const PlanHeader& h, double now_s);
+  /// Records a plan that passed Check and every other check: binds its writer, and it is
+  /// now the newest answer. A plan refused later (bad content) never advances the order.
+  void Commit(const PlanHeader& h, double now_s);
+  /// Check, then Commit when it passes.
+  GateResult Admit(const PlanHeader& h, double now_s) {
+    GateResult r = Check(h, now_s);
+    if (r) Commit(h, now_s);
+    return r;
+  }
   /// Back to no binding and no history (a controller reset).
   void Reset();
 
