@@ -14,3 +14,10 @@ footfall_add_gtest(NAME test_system_two_host_faults SOURCES test_two_host_faults
 target_include_directories(test_system_two_host_faults PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime/fixtures)
 add_dependencies(test_system_two_host_faults footfall footfall_sim_components footfall_mapping_components
                  footfall_planning_components footfall_control_components)
+
+# One graph definition: footfall scenario and footfall run build the same parameters.
+footfall_add_gtest(NAME test_system_one_graph_definition SOURCES test_one_graph_definition.cpp
+                   LIBS nlohmann_json::nlohmann_json TIMEOUT 200)
+target_include_directories(test_system_one_graph_definition PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime/fixtures)
+add_dependencies(test_system_one_graph_definition footfall footfall-scenario footfall_sim_components footfall_mapping_components
+                 footfall_planning_components footfall_control_components)

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   app.add_flag("--realtime", o.realtime,
                "free-running, as deployed: executor threads, the robot's 500 Hz wall-clock loop, the planner's time budget");
   app.add_option("--dump-params", o.dump_params_path, "write every component's effective parameters (JSON) of the first trial");
+  app.add_flag("--dry-run", o.dry_run, "build the graph of trial 1, print its launch arguments (and --dump-params), run nothing");
   app.add_flag("--two-host", o.two_host,
                "vision host as a separate process over DDS/UDP, in two network namespaces when root (implies --realtime)");
   bool loopback = false;
@@ -69,6 +70,7 @@ int main(int argc, char** argv) {
       };
       runs.push_back(footfall::sim::RunScenario(o));
       o.dump_params_path.clear();
+      if (o.dry_run) return 0;
       const auto& r = runs.back();
       fmt::print("trial {} (seed {}): {}{} | {:.2f} m in {:.1f} s sim ({:.1f} s wall), {} steps, {} plans, {} replans\n", i + 1,
                  r.seed, r.outcome, r.reason.empty() ? "" : " (" + r.reason + ")", r.distance_m, r.sim_time_s, r.wall_time_s,

@@ -219,6 +219,8 @@ ScenarioRunResult RunScenario(const ScenarioRunOptions& in_options) {
   cfg.dds_enabled = options.dds;
   cfg.dds.domain_id = options.domain_id;
   TwoHostSetup two;
+  if (options.two_host && options.dry_run) throw fr::LaunchConfigError("--dry-run builds one process's graph; drop --two-host");
+  if (options.dry_run) cfg.dds_enabled = false;  // nothing runs: nobody needs to see it
   if (options.two_host) {
     static std::atomic<int> run_counter{0};
     const int k = run_counter++;
@@ -272,6 +274,11 @@ ScenarioRunResult RunScenario(const ScenarioRunOptions& in_options) {
     std::ofstream out(options.dump_params_path);
     out << fr::EffectiveParametersJson(graph);
     if (!out) throw std::runtime_error("cannot write " + options.dump_params_path);
+  }
+  if (options.dry_run) {
+    r.outcome = "not run";
+    if (options.on_setup) options.on_setup(r);
+    return r;
   }
   fr::ComponentOptions oo;
   oo.context = &graph.context();

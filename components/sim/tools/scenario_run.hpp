@@ -28,6 +28,8 @@ struct ScenarioRunOptions {
   bool realtime = false;
   /// Write every component's effective parameters here (JSON) once the graph is built.
   std::string dump_params_path;
+  /// Build the graph (and dump its parameters), run nothing: RunScenario returns the setup.
+  bool dry_run = false;
   /// Two hosts, as deployed: the motion host's container in this process, the vision
   /// host's as a `footfall run` child, over DDS/UDP only; in two network namespaces joined
   /// by a veth pair when this process may make them (root), on loopback otherwise.
