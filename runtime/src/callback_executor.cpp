@@ -1,6 +1,10 @@
 #include "footfall/runtime/callback_executor.hpp"
 
+#include <chrono>
 #include <exception>
+#include <thread>
+
+#include "footfall/runtime/call_gate.hpp"
 
 #include "footfall/runtime/logger.hpp"
 
@@ -124,6 +128,33 @@ std::size_t CallbackExecutor::RunUntilIdle(std::size_t max_tasks) {
     if (more) Schedule(std::move(strand));
   }
   return ran;
+}
+
+}  // namespace footfall::runtime
+
+namespace footfall::runtime {
+
+CallGate::Scope*& CallGate::Top() noexcept {
+  thread_local Scope* top = nullptr;
+  return top;
+}
+
+bool CallGate::InsideOnThisThread() const noexcept {
+  for (const Scope* s = Top(); s != nullptr; s = s->prev_)
+    if (&s->gate_ == this) return true;
+  return false;
+}
+
+void CallGate::Close() noexcept {
+  open_.store(false, std::memory_order_seq_cst);
+  if (InsideOnThisThread()) return;  // waiting for ourselves would never end
+  // Calls are short (callbacks, ticks): spin a little, then sleep between looks.
+  for (int spins = 0; inside_.load(std::memory_order_seq_cst) != 0; ++spins) {
+    if (spins < 64)
+      std::this_thread::yield();
+    else
+      std::this_thread::sleep_for(std::chrono::microseconds(50));
+  }
 }
 
 }  // namespace footfall::runtime

@@ -40,3 +40,5 @@ add_dependencies(test_runtime_processes cyclone_plan_reader)
 
 # Replaces the global operator new (counting), so it is a binary of its own.
 footfall_add_gtest(NAME test_runtime_allocations SOURCES test_allocations.cpp LIBS ${RT_LIBS})
+# Defines sched_yield (counting per thread), so it is a binary of its own.
+footfall_add_gtest(NAME test_runtime_deactivation SOURCES test_deactivation.cpp LIBS ${RT_LIBS})

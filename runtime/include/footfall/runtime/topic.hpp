@@ -27,6 +27,7 @@
 #include <typeindex>
 #include <vector>
 
+#include "footfall/runtime/call_gate.hpp"
 #include "footfall/runtime/callback_executor.hpp"
 #include "footfall/runtime/clock.hpp"
 #include "footfall/runtime/dds_participant.hpp"
@@ -72,7 +73,8 @@ class TopicEntryBase {
 };
 
 /// The receiving end inside the process. Owned by the topic's snapshot list and by the
-/// component's Subscription handle; deactivated when the handle goes.
+/// component's Subscription handle; deactivated when the handle goes. Every call of the
+/// callback goes through a CallGate, so Deactivate() is exact (see there).
 template <class T>
 class SubscriptionCore : public std::enable_shared_from_this<SubscriptionCore<T>> {
  public:
@@ -93,8 +95,9 @@ class SubscriptionCore : public std::enable_shared_from_this<SubscriptionCore<T>
 
   /// Any thread. Inline: runs the callback now. Queued: enqueues (keep-last).
   void Deliver(const std::shared_ptr<const T>& msg, const MessageInfo& info) {
-    if (!active_.load(std::memory_order_acquire)) return;
+    if (!gate_.open()) return;
     received_.fetch_add(1, std::memory_order_relaxed);
+    if (!delivered_any_.load(std::memory_order_relaxed)) delivered_any_.store(true, std::memory_order_relaxed);
     if (delivery_ == Delivery::kInline) {
       Invoke(msg, info);
       return;
@@ -102,26 +105,36 @@ class SubscriptionCore : public std::enable_shared_from_this<SubscriptionCore<T>
     bool schedule = false;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      if (queue_.size() >= depth_) {
-        queue_.pop_front();
-        dropped_.fetch_add(1, std::memory_order_relaxed);
-      }
-      queue_.push_back(Queued{msg, info});
-      if (!drain_scheduled_) drain_scheduled_ = schedule = true;
+      schedule = Enqueue(msg, info);
     }
-    if (schedule) {
-      std::weak_ptr<SubscriptionCore> weak = this->shared_from_this();
-      strand_->Post([weak] {
-        if (auto self = weak.lock()) self->Drain();
-      });
-    }
+    if (schedule) ScheduleDrain();
   }
 
-  /// Stops deliveries and waits for a callback running on another thread to finish.
-  void Deactivate() {
-    active_.store(false, std::memory_order_release);
-    for (int i = 0; i < 100000 && in_flight_.load() > 0; ++i) std::this_thread::yield();
+  /// The latched sample for a late joiner (from Topic::Add): delivered only if nothing
+  /// reached this subscription first, so it arrives once, and never after a newer sample
+  /// (for queued delivery; inline callbacks from two threads may interleave).
+  void DeliverLatched(const std::shared_ptr<const T>& msg, const MessageInfo& info) {
+    if (!gate_.open()) return;
+    if (delivery_ == Delivery::kInline) {
+      if (delivered_any_.exchange(true)) return;
+      received_.fetch_add(1, std::memory_order_relaxed);
+      Invoke(msg, info);
+      return;
+    }
+    bool schedule = false;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (delivered_any_.exchange(true)) return;
+      received_.fetch_add(1, std::memory_order_relaxed);
+      schedule = Enqueue(msg, info);
+    }
+    if (schedule) ScheduleDrain();
   }
+
+  /// Stops deliveries. When it returns, no callback runs in another thread and none will
+  /// start. Called from inside this subscription's own callback it returns at once (the
+  /// running call finishes; none starts after it). Waits without a limit otherwise.
+  void Deactivate() { gate_.Close(); }
 
   const std::string& topic() const { return topic_; }
   std::uint64_t received() const { return received_.load(); }
@@ -150,19 +163,36 @@ class SubscriptionCore : public std::enable_shared_from_this<SubscriptionCore<T>
     MessageInfo info;
   };
 
-  void Invoke(const std::shared_ptr<const T>& msg, const MessageInfo& info) {
-    in_flight_.fetch_add(1, std::memory_order_acq_rel);
-    if (active_.load(std::memory_order_acquire)) {
-      try {
-        if (info_cb_)
-          info_cb_(msg, info);
-        else
-          cb_(msg);
-      } catch (const std::exception& e) {
-        GetLogger("topic")->error("subscription callback on '{}' threw: {}", topic_, e.what());
-      }
+  // Under mutex_. True when a drain has to be posted.
+  bool Enqueue(const std::shared_ptr<const T>& msg, const MessageInfo& info) {
+    if (queue_.size() >= depth_) {
+      queue_.pop_front();
+      dropped_.fetch_add(1, std::memory_order_relaxed);
     }
-    in_flight_.fetch_sub(1, std::memory_order_acq_rel);
+    queue_.push_back(Queued{msg, info});
+    if (drain_scheduled_) return false;
+    drain_scheduled_ = true;
+    return true;
+  }
+
+  void ScheduleDrain() {
+    std::weak_ptr<SubscriptionCore> weak = this->shared_from_this();
+    strand_->Post([weak] {
+      if (auto self = weak.lock()) self->Drain();
+    });
+  }
+
+  void Invoke(const std::shared_ptr<const T>& msg, const MessageInfo& info) {
+    CallGate::Scope scope(gate_);
+    if (!scope) return;
+    try {
+      if (info_cb_)
+        info_cb_(msg, info);
+      else
+        cb_(msg);
+    } catch (const std::exception& e) {
+      GetLogger("topic")->error("subscription callback on '{}' threw: {}", topic_, e.what());
+    }
   }
 
   std::string topic_;
@@ -174,8 +204,8 @@ class SubscriptionCore : public std::enable_shared_from_this<SubscriptionCore<T>
   std::mutex mutex_;
   std::deque<Queued> queue_;
   bool drain_scheduled_ = false;
-  std::atomic<bool> active_{true};
-  std::atomic<int> in_flight_{0};
+  CallGate gate_;
+  std::atomic<bool> delivered_any_{false};  // set by the first delivery (latched or not)
   std::atomic<std::uint64_t> received_{0}, dropped_{0};
 };
 
@@ -229,7 +259,7 @@ class TopicEntry final : public TopicEntryBase {
         latched_info = last_info_;
       }
     }
-    if (latched) core->Deliver(latched, latched_info);  // a late joiner gets the latched sample
+    if (latched) core->DeliverLatched(latched, latched_info);  // a late joiner gets it, once
   }
 
   void Remove(const Core* core) {
@@ -255,11 +285,19 @@ class TopicEntry final : public TopicEntryBase {
     if (keep_last || info_subs_.load(std::memory_order_relaxed) > 0)
       info.source_timestamp_ns = info.reception_timestamp_ns = SystemTimeNow().ns;
     if (keep_last) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      last_ = msg;
-      last_info_ = info;
+      // The latched sample and the list it goes to are read together, under the lock Add
+      // takes: a joiner either is in this list or finds this sample latched, never both.
+      std::shared_ptr<const List> subs;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        last_ = msg;
+        last_info_ = info;
+        subs = std::atomic_load(&subs_);
+      }
+      for (const auto& s : *subs) s->Deliver(msg, info);
+    } else {
+      DeliverLocal(msg, info);
     }
-    DeliverLocal(msg, info);
     DdsWriter* w = writer_raw_.load(std::memory_order_acquire);
     // A latched (transient-local) sample goes to DDS even with no remote reader yet: the
     // DataWriter's own history then serves readers in other processes that match later
