@@ -7,6 +7,10 @@
 #include <set>
 #include <thread>
 
+#include <spdlog/sinks/ostream_sink.h>
+
+#include <sstream>
+
 #include "footfall/runtime/component.hpp"
 
 namespace fr = footfall::runtime;
@@ -292,4 +296,99 @@ TEST(MessageInfo, WithDdsTheLocalPrefixIsTheParticipants) {
   const auto prefix = ctx.dds()->guid_prefix_bytes();
   EXPECT_TRUE(std::equal(prefix.begin(), prefix.end(), talker.pub->guid().begin()));
   EXPECT_EQ(talker.pub->guid()[15], 0x43);  // vendor-specific kind: never a DataWriter's GUID
+}
+
+namespace {
+/// Collects what the "topic" logger writes while it lives.
+class TopicLogCapture {
+ public:
+  TopicLogCapture() : logger_(fr::GetLogger("topic")), sink_(std::make_shared<spdlog::sinks::ostream_sink_mt>(out_)) {
+    sink_->set_pattern("%v");
+    logger_->sinks().push_back(sink_);
+  }
+  ~TopicLogCapture() { logger_->sinks().pop_back(); }
+  std::vector<std::string> Lines() {
+    std::vector<std::string> v;
+    std::stringstream ss(out_.str());
+    for (std::string l; std::getline(ss, l);) v.push_back(l);
+    return v;
+  }
+
+ private:
+  std::ostringstream out_;
+  fr::Logger logger_;
+  std::shared_ptr<spdlog::sinks::ostream_sink_mt> sink_;
+};
+
+struct NotAStdException {};
+
+/// Throws a std exception for request_seq 0, a non-std one for 1, nothing otherwise.
+void ThrowBySeq(const FootstepPlan& p) {
+  if (p.request_seq() == 0) throw std::runtime_error("boom");
+  if (p.request_seq() == 1) throw NotAStdException{};
+}
+}  // namespace
+
+TEST(CallbackExceptions, InlineStdAndNonStdAreCaughtCountedAndDeliveryGoesOn) {
+  fr::Context ctx(InProcess(0));
+  fr::Component c(Named(&ctx, "c"));
+  auto pub = c.create_publisher<FootstepPlan>("/plans", fr::QosProfile::Reliable());
+  std::vector<std::uint32_t> got;
+  auto sub = c.create_subscription<FootstepPlan>(
+      "/plans", fr::QosProfile::Reliable(),
+      [&](const std::shared_ptr<const FootstepPlan>& p) {
+        ThrowBySeq(*p);
+        got.push_back(p->request_seq());
+      },
+      {fr::Delivery::kInline});
+  for (std::uint32_t seq : {0u, 1u, 2u, 0u, 3u}) {
+    auto p = std::make_shared<FootstepPlan>();
+    p->request_seq(seq);
+    EXPECT_NO_THROW(pub->Publish(p)) << "seq " << seq;  // never into the publisher's thread
+  }
+  EXPECT_EQ(got, (std::vector<std::uint32_t>{2, 3}));
+  EXPECT_EQ(sub->exceptions(), 3u);
+  EXPECT_EQ(pub->counters().callback_exceptions, 3u);
+}
+
+TEST(CallbackExceptions, QueuedNonStdExceptionDoesNotWedgeTheSubscription) {
+  fr::Context ctx(InProcess(0));
+  fr::Component c(Named(&ctx, "c"));
+  auto pub = c.create_publisher<FootstepPlan>("/plans", fr::QosProfile::Reliable());
+  std::vector<std::uint32_t> got;
+  auto sub = c.create_subscription<FootstepPlan>("/plans", fr::QosProfile::Reliable(),
+                                                 [&](const std::shared_ptr<const FootstepPlan>& p) {
+                                                   ThrowBySeq(*p);
+                                                   got.push_back(p->request_seq());
+                                                 });
+  // One at a time, each drained before the next: a wedged queue would never drain again.
+  for (std::uint32_t seq : {1u, 2u, 0u, 3u, 1u, 4u}) {
+    auto p = std::make_shared<FootstepPlan>();
+    p->request_seq(seq);
+    pub->Publish(p);
+    ctx.executor().RunUntilIdle();
+  }
+  EXPECT_EQ(got, (std::vector<std::uint32_t>{2, 3, 4}));
+  EXPECT_EQ(sub->exceptions(), 3u);
+  EXPECT_EQ(c.context().executor().manual(), true);
+}
+
+TEST(CallbackExceptions, TheLogIsRateLimitedAndNamesTopicAndCount) {
+  fr::Context ctx(InProcess(0));
+  fr::Component c(Named(&ctx, "c"));
+  auto pub = c.create_publisher<FootstepPlan>("/boom", fr::QosProfile::Reliable());
+  auto sub = c.create_subscription<FootstepPlan>(
+      "/boom", fr::QosProfile::Reliable(), [&](const std::shared_ptr<const FootstepPlan>&) { throw NotAStdException{}; },
+      {fr::Delivery::kInline});
+  TopicLogCapture log;
+  auto p = std::make_shared<const FootstepPlan>();
+  for (int i = 0; i < 2500; ++i) pub->Publish(p);
+  EXPECT_EQ(sub->exceptions(), 2500u);
+  const auto lines = log.Lines();
+  ASSERT_EQ(lines.size(), 3u) << "logged at the 1st, 1000th and 2000th only";
+  EXPECT_NE(lines[0].find("'/boom'"), std::string::npos) << lines[0];
+  EXPECT_NE(lines[0].find("non-std exception"), std::string::npos) << lines[0];
+  EXPECT_NE(lines[0].find("exception 1 "), std::string::npos) << lines[0];
+  EXPECT_NE(lines[1].find("exception 1000 "), std::string::npos) << lines[1];
+  EXPECT_NE(lines[2].find("exception 2000 "), std::string::npos) << lines[2];
 }

@@ -14,6 +14,11 @@
 // A subscription may take the sample's MessageInfo too (writer GUID, source and reception
 // timestamps; message_info.hpp). The in-process path builds it on the stack, so inline
 // delivery stays allocation-free, and reads the clock only when such a subscription exists.
+//
+// A callback that throws (anything, std or not) never takes the publisher's thread or the
+// subscription's queue down: the exception is caught, counted (Subscription::exceptions(),
+// TopicCounters::callback_exceptions) and logged at the 1st, then every 1000th, with the
+// topic and the count, and delivery goes on.
 #pragma once
 
 #include <atomic>
@@ -26,6 +31,8 @@
 #include <thread>
 #include <typeindex>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "footfall/runtime/call_gate.hpp"
 #include "footfall/runtime/callback_executor.hpp"
@@ -51,6 +58,7 @@ struct TopicCounters {
   std::uint64_t sent_to_dds = 0;      ///< of those, written to DDS (a remote reader existed, or latched)
   std::uint64_t received_from_dds = 0;
   std::uint64_t dds_write_failures = 0;
+  std::uint64_t callback_exceptions = 0;  ///< thrown by the callbacks of the current subscriptions
 };
 
 class TopicEntryBase {
@@ -140,6 +148,8 @@ class SubscriptionCore : public std::enable_shared_from_this<SubscriptionCore<T>
   std::uint64_t received() const { return received_.load(); }
   /// Samples dropped because the keep-last queue was full (the callback was too slow).
   std::uint64_t dropped() const { return dropped_.load(); }
+  /// Exceptions the callback threw (caught; delivery went on).
+  std::uint64_t exceptions() const { return exceptions_.load(); }
 
  private:
   void Drain() {
@@ -191,8 +201,21 @@ class SubscriptionCore : public std::enable_shared_from_this<SubscriptionCore<T>
       else
         cb_(msg);
     } catch (const std::exception& e) {
-      GetLogger("topic")->error("subscription callback on '{}' threw: {}", topic_, e.what());
+      OnException(e.what());
+    } catch (...) {
+      OnException(nullptr);
     }
+  }
+
+  // Logs the 1st exception, then every 1000th: a callback throwing at 500 Hz must not
+  // flood the log (nor slow the publisher with formatting).
+  void OnException(const char* what) {
+    const std::uint64_t n = exceptions_.fetch_add(1, std::memory_order_relaxed) + 1;
+    if (n != 1 && n % 1000 != 0) return;
+    GetLogger("topic")->error(
+        "subscription callback on '{}' threw {} (exception {} of this subscription; logged at the 1st and every "
+        "1000th)",
+        topic_, what ? fmt::format("'{}'", what) : std::string("a non-std exception"), n);
   }
 
   std::string topic_;
@@ -206,7 +229,7 @@ class SubscriptionCore : public std::enable_shared_from_this<SubscriptionCore<T>
   bool drain_scheduled_ = false;
   CallGate gate_;
   std::atomic<bool> delivered_any_{false};  // set by the first delivery (latched or not)
-  std::atomic<std::uint64_t> received_{0}, dropped_{0};
+  std::atomic<std::uint64_t> received_{0}, dropped_{0}, exceptions_{0};
 };
 
 /// One topic of one type in this process.
@@ -322,7 +345,9 @@ class TopicEntry final : public TopicEntryBase {
     return reader_ ? reader_->remote_writers() : 0;
   }
   TopicCounters counters() const override {
-    return {published_.load(), sent_.load(), received_from_dds_.load(), write_failures_.load()};
+    TopicCounters c{published_.load(), sent_.load(), received_from_dds_.load(), write_failures_.load(), 0};
+    for (const auto& s : *std::atomic_load(&subs_)) c.callback_exceptions += s->exceptions();
+    return c;
   }
 
  private:
@@ -396,6 +421,8 @@ class Subscription {
   const QosProfile& qos() const { return qos_; }
   std::uint64_t received() const { return core_->received(); }
   std::uint64_t dropped() const { return core_->dropped(); }
+  /// Exceptions its callback threw (caught, counted, delivery went on).
+  std::uint64_t exceptions() const { return core_->exceptions(); }
   int remote_writers() const { return topic_->remote_writers(); }
 
  private:
