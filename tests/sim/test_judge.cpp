@@ -40,6 +40,54 @@ TEST(Judge, SuccessNeedsThePelvisPastTheGoalWithBothFeetOnTerrain) {
   EXPECT_NEAR(judge.max_pelvis_x(), 3.1, 1e-12);
 }
 
+// The pelvis at (x, y) standing, feet beside it.
+GroundTruth StandingAt(double x, double y) {
+  GroundTruth t = Standing(x);
+  t.pelvis.translation().y() = y;
+  t.left_sole.translation().y() = y + 0.1;
+  t.right_sole.translation().y() = y - 0.1;
+  return t;
+}
+
+TEST(Judge, PointGoalNeedsThePelvisWithinTheRadiusWithBothFeetOnTerrain) {
+  Scenario s = testing::FlatScenario();
+  s.goal_x = 3.0;
+  s.goal_y = 0.5;
+  s.goal_radius_m = 0.3;
+  Judge judge(s);
+  // Past x = 3 but 0.5 m to the side: a line goal would have succeeded, a point does not.
+  EXPECT_EQ(judge.Update(1.0, StandingAt(3.1, 0.0), BothFeetOn(0)).outcome, Outcome::kRunning);
+  // Just outside the radius ahead of the point (0.301 m).
+  EXPECT_EQ(judge.Update(1.1, StandingAt(3.301, 0.5), BothFeetOn(0)).outcome, Outcome::kRunning);
+  // Within it, but one foot in the air.
+  ContactState one = BothFeetOn(0);
+  one.foot_on_terrain[0] = false;
+  EXPECT_EQ(judge.Update(1.2, StandingAt(2.8, 0.4), one).outcome, Outcome::kRunning);
+  // Within it (0.2236 m) with both feet down: success, before reaching the point's x.
+  const Verdict& v = judge.Update(1.3, StandingAt(2.8, 0.4), BothFeetOn(0));
+  EXPECT_EQ(v.outcome, Outcome::kSuccess);
+  EXPECT_EQ(v.reason, "pelvis within 0.3 m of the goal (3, 0.5) with both feet on terrain");
+}
+
+TEST(Judge, PointGoalRadiusIsTheScenarios) {
+  Scenario s = testing::FlatScenario();
+  s.goal_x = 2.0;
+  s.goal_y = 0.0;
+  s.goal_radius_m = 0.1;
+  Judge judge(s);
+  EXPECT_EQ(judge.Update(1.0, StandingAt(1.85, 0.0), BothFeetOn(0)).outcome, Outcome::kRunning);
+  EXPECT_EQ(judge.Update(1.1, StandingAt(1.95, 0.05), BothFeetOn(0)).outcome, Outcome::kSuccess);
+}
+
+TEST(Judge, LineGoalIsUnchangedBySideways) {
+  Scenario s = testing::FlatScenario();
+  s.goal_x = 3.0;
+  Judge judge(s);
+  const Verdict& v = judge.Update(1.0, StandingAt(3.01, 1.5), BothFeetOn(0));
+  EXPECT_EQ(v.outcome, Outcome::kSuccess);
+  EXPECT_EQ(v.reason, "pelvis past goal x = 3 m with both feet on terrain");
+}
+
 TEST(Judge, LowPelvisIsAFall) {
   Judge judge(testing::FlatScenario());
   GroundTruth t = Standing(0.5);

@@ -181,6 +181,48 @@ TEST(Scenario, TypeAndStructureErrors) {
   EXPECT_NE(ErrorOf(Edit("when: {step: 4,", "when: {time_s: 1, step: 4,")).find("not both"), std::string::npos);
 }
 
+TEST(Scenario, GoalMayBeAPointWithARadius) {
+  const Scenario line = ParseScenario(kValid, "line.yaml");
+  EXPECT_FALSE(line.GoalIsPoint());
+  EXPECT_EQ(line.goal_line, 12);
+  const Scenario point = ParseScenario(Edit("goal: {x: 3.2}", "goal: {x: 3.2, y: -0.4}"), "point.yaml");
+  ASSERT_TRUE(point.GoalIsPoint());
+  EXPECT_DOUBLE_EQ(point.goal_x, 3.2);
+  EXPECT_DOUBLE_EQ(*point.goal_y, -0.4);
+  EXPECT_DOUBLE_EQ(point.goal_radius_m, 0.3);  // the default
+  const Scenario r = ParseScenario(Edit("goal: {x: 3.2}", "goal: {x: 3.2, y: 0, radius: 0.15}"), "r.yaml");
+  EXPECT_DOUBLE_EQ(r.goal_radius_m, 0.15);
+  // Block style too, and the point round-trips through ScenarioToYaml.
+  const Scenario block = ParseScenario(Edit("goal: {x: 3.2}", "goal:\n  x: 3.2\n  y: 0.1\n  radius: 0.25"), "b.yaml");
+  EXPECT_DOUBLE_EQ(*block.goal_y, 0.1);
+  const Scenario back = ParseScenario(ScenarioToYaml(block), "rt.yaml");
+  ASSERT_TRUE(back.GoalIsPoint());
+  EXPECT_DOUBLE_EQ(*back.goal_y, 0.1);
+  EXPECT_DOUBLE_EQ(back.goal_radius_m, 0.25);
+  EXPECT_FALSE(ParseScenario(ScenarioToYaml(line), "rt.yaml").GoalIsPoint());
+}
+
+TEST(Scenario, BadPointGoalsNameLineColumnAndKey) {
+  EXPECT_EQ(ErrorOf(Edit("goal: {x: 3.2}", "goal: {x: 3.2, y: 0, radius: 0}")),
+            "bad.yaml:12:30: key 'goal.radius': must be > 0 m");
+  EXPECT_EQ(ErrorOf(Edit("goal: {x: 3.2}", "goal: {x: 3.2, y: 0, radius: -1}")),
+            "bad.yaml:12:30: key 'goal.radius': must be > 0 m");
+  EXPECT_EQ(ErrorOf(Edit("goal: {x: 3.2}", "goal: {x: 3.2, radius: 0.3}")),
+            "bad.yaml:12:24: key 'goal.radius': a radius needs a point goal: give goal.y too");
+  EXPECT_EQ(ErrorOf(Edit("goal: {x: 3.2}", "goal: {x: 3.2, y: left}")),
+            "bad.yaml:12:19: key 'goal.y': expected a number, got 'left'");
+  EXPECT_EQ(ErrorOf(Edit("goal: {x: 3.2}", "goal: {x: 3.2, y: .nan}")),
+            "bad.yaml:12:19: key 'goal.y': expected a finite number, got '.nan'");
+  const std::string unknown = ErrorOf(Edit("goal: {x: 3.2}", "goal: {x: 3.2, z: 1}"));
+  EXPECT_EQ(unknown, "bad.yaml:12:16: key 'goal.z': unknown key (allowed: radius, x, y)");
+  EXPECT_EQ(ErrorOf(Edit("goal: {x: 3.2}", "goal: {y: 1}")), "bad.yaml:12:7: key 'goal.x': required key is missing");
+  EXPECT_EQ(ErrorOf(Edit("goal: {x: 3.2}", "goal: [3.2, 0]")), "bad.yaml:12:7: key 'goal': expected a map");
+  // A point goal the robot already stands in, or behind the start.
+  EXPECT_EQ(ErrorOf(Edit("goal: {x: 3.2}", "goal: {x: 0.2, y: 0.1}")),
+            "bad.yaml:12: key 'goal': the start is already within the goal: 0.223607 m from (0.2, 0.1), radius 0.3 m");
+  EXPECT_EQ(ErrorOf(Edit("goal: {x: 3.2}", "goal: {x: -1, y: 0}")), "bad.yaml:12: key 'goal.x': must be ahead of robot.start x");
+}
+
 TEST(Scenario, MissingFileIsReported) {
   try {
     LoadScenario("/nonexistent/x.yaml");

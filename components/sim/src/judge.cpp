@@ -1,6 +1,7 @@
 #include "footfall/sim/judge.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -30,9 +31,14 @@ void JudgeOptions::Validate() const {
 }
 
 Judge::Judge(const Scenario& scenario, const JudgeOptions& options)
-    : goal_x_(scenario.goal_x), time_limit_s_(scenario.time_limit_s), options_(options),
-      max_x_(scenario.robot.x) {
+    : goal_x_(scenario.goal_x), time_limit_s_(scenario.time_limit_s), goal_y_(scenario.goal_y),
+      goal_radius_m_(scenario.goal_radius_m), options_(options), max_x_(scenario.robot.x) {
   options_.Validate();
+}
+
+bool Judge::GoalReached(const Eigen::Vector3d& pelvis) const {
+  if (!goal_y_) return pelvis.x() > goal_x_;
+  return std::hypot(pelvis.x() - goal_x_, pelvis.y() - *goal_y_) <= goal_radius_m_;
 }
 
 void Judge::Decide(Outcome o, double t, std::string reason) {
@@ -80,9 +86,13 @@ const Verdict& Judge::Update(double t, const GroundTruth& truth, const ContactSt
   } else {
     misstep_since_ = -1;
   }
-  if (pelvis.x() > goal_x_ && c.foot_on_terrain[0] && c.foot_on_terrain[1]) {
+  if (GoalReached(pelvis) && c.foot_on_terrain[0] && c.foot_on_terrain[1]) {
     std::ostringstream os;
-    os << "pelvis past goal x = " << goal_x_ << " m with both feet on terrain";
+    if (goal_y_)
+      os << "pelvis within " << goal_radius_m_ << " m of the goal (" << goal_x_ << ", " << *goal_y_
+         << ") with both feet on terrain";
+    else
+      os << "pelvis past goal x = " << goal_x_ << " m with both feet on terrain";
     Decide(Outcome::kSuccess, t, os.str());
     return verdict_;
   }

@@ -145,10 +145,7 @@ class Reader {
       for (std::size_t i = 0; events.IsSequence() && i < events.size(); ++i)
         s.events.push_back(ReadEvent(events[i], "events[" + std::to_string(i) + "]"));
     }
-    const YAML::Node goal = Required(root, "", "goal");
-    ExpectMap(goal, "goal");
-    CheckKeys(goal, "goal", {"x"});
-    s.goal_x = Double(Required(goal, "goal", "x"), "goal.x");
+    ReadGoal(Required(root, "", "goal"), &s);
     return s;
   }
 
@@ -173,6 +170,20 @@ class Reader {
     if (n["yaw"]) b.yaw = Double(n["yaw"], path + ".yaw");
     if (n["forbidden"]) b.forbidden = Bool(n["forbidden"], path + ".forbidden");
     return b;
+  }
+
+  // `goal: {x: X}` (a line) or `goal: {x: X, y: Y[, radius: R]}` (a point).
+  void ReadGoal(const YAML::Node& goal, Scenario* s) const {
+    ExpectMap(goal, "goal");
+    CheckKeys(goal, "goal", {"x", "y", "radius"});
+    s->goal_line = goal.Mark().line + 1;
+    s->goal_x = Double(Required(goal, "goal", "x"), "goal.x");
+    if (goal["y"]) s->goal_y = Double(goal["y"], "goal.y");
+    if (const YAML::Node r = goal["radius"]) {
+      if (!s->goal_y) Fail(r, "goal.radius", "a radius needs a point goal: give goal.y too");
+      s->goal_radius_m = Double(r, "goal.radius");
+      if (!(s->goal_radius_m > 0)) Fail(r, "goal.radius", "must be > 0 m");
+    }
   }
 
   ScenarioEvent ReadEvent(const YAML::Node& n, const std::string& path) const {
@@ -335,7 +346,20 @@ void Validate(const Scenario& s, int robot_line) {
     }
   }
   if (!(s.goal_x > s.robot.x))
-    throw ScenarioError(f, 0, 0, "goal.x", "must be ahead of robot.start x");
+    throw ScenarioError(f, s.goal_line, 0, "goal.x", "must be ahead of robot.start x");
+  if (s.goal_y) {
+    if (!std::isfinite(*s.goal_y)) throw ScenarioError(f, s.goal_line, 0, "goal.y", "must be finite");
+    if (!(s.goal_radius_m > 0) || !std::isfinite(s.goal_radius_m))
+      throw ScenarioError(f, s.goal_line, 0, "goal.radius", "must be > 0 m");
+    // Reached before the first step would not be a walk.
+    const double d = std::hypot(s.goal_x - s.robot.x, *s.goal_y - s.robot.y);
+    if (d <= s.goal_radius_m) {
+      std::ostringstream os;
+      os << "the start is already within the goal: " << d << " m from (" << s.goal_x << ", "
+         << *s.goal_y << "), radius " << s.goal_radius_m << " m";
+      throw ScenarioError(f, s.goal_line, 0, "goal", os.str());
+    }
+  }
   for (std::size_t i = 0; i < s.events.size(); ++i) {
     const auto& e = s.events[i];
     const std::string key = "events[" + std::to_string(i) + "]";
@@ -390,6 +414,10 @@ Scenario LoadScenario(const std::string& path) {
 
 void ValidateScenario(const Scenario& scenario) { Validate(scenario, 0); }
 
+bool FootprintsOverlap(const TerrainBoxSpec& a, const TerrainBoxSpec& b, double margin) {
+  return Overlap(Footprint(a), Footprint(b), margin);
+}
+
 std::string ScenarioToYaml(const Scenario& s) {
   std::ostringstream os;
   os << std::setprecision(10);
@@ -425,7 +453,9 @@ std::string ScenarioToYaml(const Scenario& s) {
     vec(e.by);
     os << ", over_s: " << e.over_s << "}\n";
   }
-  os << "goal: {x: " << s.goal_x << "}\n";
+  os << "goal: {x: " << s.goal_x;
+  if (s.goal_y) os << ", y: " << *s.goal_y << ", radius: " << s.goal_radius_m;
+  os << "}\n";
   return os.str();
 }
 

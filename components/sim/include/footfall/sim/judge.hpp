@@ -4,11 +4,14 @@
 //            min_pelvis_z_m in the world, or a link other than a foot touches terrain;
 //   misstep: a foot touches forbidden ground (the floor when the scenario forbids it, or
 //            a box marked forbidden);
-//   success: the pelvis is past goal.x with both feet on (allowed) terrain;
+//   success: the pelvis reaches the goal with both feet on (allowed) terrain: past goal.x
+//            for a line goal, within goal.radius of (goal.x, goal.y) in the x-y plane for
+//            a point goal;
 //   timeout: time_limit_s passed first.
 // The first verdict other than kRunning sticks.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "footfall/sim/depth_camera.hpp"
@@ -52,8 +55,11 @@ class Judge {
 
  private:
   void Decide(Outcome o, double t, std::string reason);
+  bool GoalReached(const Eigen::Vector3d& pelvis) const;
 
   double goal_x_, time_limit_s_;
+  std::optional<double> goal_y_;  ///< set: a point goal
+  double goal_radius_m_;
   JudgeOptions options_;
   Verdict verdict_;
   double max_x_;

@@ -4,10 +4,12 @@
 // Loading rejects, with "FILE:LINE[:COLUMN]: key 'K': reason": unknown keys, missing
 // required keys, wrong types, negative or zero sizes, duplicate names, a start not
 // supported by a box (or by the floor when the floor is allowed), a box interpenetrating
-// the robot at its start, and events naming an unknown stone.
+// the robot at its start, events naming an unknown stone, and a goal not ahead of the start
+// (a point goal: the start pelvis already within its radius, or a radius <= 0).
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -49,6 +51,10 @@ struct RobotStart {
   double speed = 0.3;                  ///< commanded forward speed, m/s, > 0
 };
 
+/// Radius of a point goal when the file gives none, m: about one step and a half around
+/// the point, so walking through it always has a double support inside.
+inline constexpr double kDefaultGoalRadiusM = 0.3;
+
 struct Scenario {
   std::string name;             ///< required
   std::uint64_t seed = 1;       ///< sensor noise seed (trial i uses seed + i)
@@ -57,13 +63,20 @@ struct Scenario {
   RobotStart robot;
   std::vector<TerrainBoxSpec> terrain;
   std::vector<ScenarioEvent> events;
-  double goal_x = 3.0;          ///< `goal: {x:}` success: pelvis past x, both feet on terrain
+  /// The goal, with both feet on terrain: `goal: {x: X}` is a line (the pelvis past x = X);
+  /// `goal: {x: X, y: Y, radius: R}` a point (the pelvis within R of (X, Y) in the x-y plane).
+  double goal_x = 3.0;              ///< m; the line's x, or the point's x
+  std::optional<double> goal_y;     ///< m; set: the goal is a point
+  double goal_radius_m = kDefaultGoalRadiusM;  ///< m, > 0; point goals only
+  int goal_line = 0;                ///< 1-based line of `goal:` in the file (0 when built in code)
   std::string source;           ///< file it came from ("" when built in code)
 
   /// The index of the box named `name`, or -1.
   int FindBox(const std::string& name) const;
   /// Height of the surface the robot starts on (the floor is z = 0).
   double StartSupportZ() const;
+  /// True when the goal is a point (`goal: {x, y}`), false for a line (`goal: {x}`).
+  bool GoalIsPoint() const { return goal_y.has_value(); }
 };
 
 /// A scenario file's mistake: what() is "FILE:LINE:COLUMN: key 'K': reason" (":COLUMN"
@@ -94,5 +107,9 @@ void ValidateScenario(const Scenario& scenario);
 
 /// Writes a scenario as YAML in the file format (round-trips through ParseScenario).
 std::string ScenarioToYaml(const Scenario& scenario);
+
+/// True when the footprints (x-y rectangles, yaw included) of two boxes overlap by more
+/// than `margin` m along every separating axis (margin > 0: touching is not overlapping).
+bool FootprintsOverlap(const TerrainBoxSpec& a, const TerrainBoxSpec& b, double margin);
 
 }  // namespace footfall::sim
