@@ -5,6 +5,7 @@ target_include_directories(footfall_sim_camera PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(footfall_sim_camera PUBLIC Eigen3::Eigen)
 
 add_library(footfall_sim STATIC
+  src/course_families.cpp
   src/judge.cpp
   src/scenario.cpp
   src/scripted_events.cpp
