@@ -1,23 +1,94 @@
-// `footfall scenario FILE`: runs a scenario with the whole graph in one process, judges
-// each trial, and writes a report (the `footfall` tool hands `scenario` to this program).
+// `footfall scenario FILE|DIR`: runs a scenario (or every *.yaml of a folder, sorted) with
+// the whole graph in one process, judges each trial, and writes a report;
+// `footfall scenario generate --family F --seed S --count N --out DIR` writes course files
+// from the documented course families (sim/course_families.hpp). The `footfall` tool hands
+// `scenario` to this program.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "footfall/sim/course_families.hpp"
 #include "footfall/sim/scenario.hpp"
 #include "scenario_report.hpp"
 #include "scenario_run.hpp"
 
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string FamilyList() {
+  std::string list;
+  for (const auto& f : footfall::sim::CourseFamilyNames()) list += (list.empty() ? "" : ", ") + f;
+  return list;
+}
+
+int Generate(int argc, char** argv) {
+  CLI::App app{"footfall scenario generate: write course files from a course family (docs/scenarios.md)"};
+  std::string family, out;
+  std::uint64_t seed = 1;
+  int count = 1;
+  app.add_option("--family", family, "course family: " + FamilyList())->required();
+  app.add_option("--seed", seed, "first seed; course i has seed S + i");
+  app.add_option("--count", count, "courses to write")->check(CLI::Range(1, 10000));
+  app.add_option("--out", out, "folder for course_<family>_<seed>.yaml (created if missing)")->required();
+  CLI11_PARSE(app, argc, argv);
+  const auto& names = footfall::sim::CourseFamilyNames();
+  if (std::find(names.begin(), names.end(), family) == names.end()) {
+    fmt::print(stderr, "footfall scenario generate: unknown course family '{}' (families: {})\n", family, FamilyList());
+    return 2;
+  }
+  try {
+    fs::create_directories(out);
+    for (int i = 0; i < count; ++i) {
+      const std::uint64_t s = seed + static_cast<std::uint64_t>(i);
+      const fs::path path = fs::path(out) / footfall::sim::CourseFileName(family, s);
+      std::ofstream file(path);
+      file << footfall::sim::CourseFileText(family, s);
+      if (!file.flush()) throw std::runtime_error("cannot write " + path.string());
+      fmt::print("{}\n", path.string());
+    }
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "footfall scenario generate: {}\n", e.what());
+    return 2;
+  }
+  return 0;
+}
+
+// The scenario files a FILE|DIR argument names: the file, or the folder's *.yaml sorted.
+std::vector<std::string> ScenarioFiles(const std::string& path) {
+  if (!fs::is_directory(path)) return {path};
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(path))
+    if (e.is_regular_file() && e.path().extension() == ".yaml") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw std::runtime_error(path + ": no *.yaml scenario files in the folder");
+  return files;
+}
+
+std::string TrialLine(int i, const footfall::sim::ScenarioRunResult& r) {
+  return fmt::format("trial {} (seed {}): {}{} | {:.2f} m in {:.1f} s sim ({:.1f} s wall), {} steps, {} plans, {} replans", i,
+                     r.seed, r.outcome, r.reason.empty() ? "" : " (" + r.reason + ")", r.distance_m, r.sim_time_s,
+                     r.wall_time_s, r.steps, r.plans, r.replans);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "generate") return Generate(argc - 1, argv + 1);
   CLI::App app{"footfall scenario: run a scenario (the whole graph in one process), judge it, report"};
   footfall::sim::ScenarioRunOptions o;
   int trials = 1;
   int seed_offset = 0;
-  std::string report_dir;
+  std::string target, report_dir;
   bool lockstep = false;
   std::vector<std::string> params;
   o.graph_path = FOOTFALL_SOURCE_DIR "/launch_configs/default.yaml";
-  app.add_option("file", o.scenario_path, "scenario file (YAML)")->required();
-  app.add_option("--trials", trials, "trials; trial i uses sensor seed S + i")->check(CLI::Range(1, 1000));
+  app.add_option("file", target, "scenario file (YAML), or a folder: every *.yaml in it, sorted")->required();
+  app.add_option("--trials", trials, "trials (per file); trial i uses sensor seed S + i")->check(CLI::Range(1, 1000));
   app.add_option("--seed", seed_offset, "first trial index (added to the scenario's seed)")->check(CLI::NonNegativeNumber);
   app.add_flag("--lockstep", lockstep, "as fast as the computer goes (the default)");
   app.add_flag("--realtime", o.realtime, "pace the simulation at wall-clock speed");
@@ -26,6 +97,7 @@ int main(int argc, char** argv) {
   app.add_option("--param", params, "component.param=value, over the graph's (repeatable)");
   app.add_flag("--dds", o.dds, "keep DDS on, to watch the run with `footfall topic`");
   app.add_option("--domain", o.domain_id, "DDS domain with --dds")->check(CLI::Range(0, 232));
+  app.footer("Also: footfall scenario generate --family F --seed S --count N --out DIR (families: " + FamilyList() + ")");
   CLI11_PARSE(app, argc, argv);
   if (lockstep && o.realtime) {
     fmt::print(stderr, "footfall scenario: --lockstep and --realtime exclude each other\n");
@@ -39,22 +111,57 @@ int main(int argc, char** argv) {
     }
     o.params[p.substr(0, eq)] = p.substr(eq + 1);
   }
+  const bool folder = fs::is_directory(target);
   std::vector<footfall::sim::ScenarioRunResult> runs;
+  struct Course {
+    std::string name;
+    int trials = 0, successes = 0;
+  };
+  std::vector<Course> courses;
+  std::map<std::string, int> outcomes;
   try {
-    for (int i = 0; i < trials; ++i) {
-      o.trial = seed_offset + i;
-      runs.push_back(footfall::sim::RunScenario(o));
-      const auto& r = runs.back();
-      fmt::print("trial {} (seed {}): {}{} | {:.2f} m in {:.1f} s sim ({:.1f} s wall), {} steps, {} plans, {} replans\n", i + 1,
-                 r.seed, r.outcome, r.reason.empty() ? "" : " (" + r.reason + ")", r.distance_m, r.sim_time_s, r.wall_time_s,
-                 r.steps, r.plans, r.replans);
+    const std::vector<std::string> files = ScenarioFiles(target);
+    // Every file is checked before the first run, so a bad file costs no minutes.
+    for (const auto& f : files) footfall::sim::LoadScenario(f);
+    for (const auto& f : files) {
+      o.scenario_path = f;
+      Course c;
+      std::string detail;
+      for (int i = 0; i < trials; ++i) {
+        o.trial = seed_offset + i;
+        runs.push_back(footfall::sim::RunScenario(o));
+        const auto& r = runs.back();
+        c.name = r.scenario;
+        ++c.trials;
+        c.successes += r.outcome == "success";
+        ++outcomes[r.outcome];
+        if (!folder) {
+          fmt::print("{}\n", TrialLine(i + 1, r));
+        } else if (trials == 1) {
+          detail = fmt::format("{}{} | {:.2f} m in {:.1f} s sim ({:.1f} s wall), {} steps", r.outcome,
+                               r.reason.empty() ? "" : " (" + r.reason + ")", r.distance_m, r.sim_time_s, r.wall_time_s, r.steps);
+        } else {
+          detail += (detail.empty() ? "" : ", ") + r.outcome;
+        }
+      }
+      if (folder) fmt::print("{}: {} of {} | {}\n", c.name, c.successes, c.trials, detail);
+      std::fflush(stdout);
+      courses.push_back(c);
     }
   } catch (const std::exception& e) {
     fmt::print(stderr, "footfall scenario: {}\n", e.what());
     return 2;
   }
   const auto ok = std::count_if(runs.begin(), runs.end(), [](const auto& r) { return r.outcome == "success"; });
-  fmt::print("{}: {} of {} trials succeeded\n", runs.front().scenario, ok, runs.size());
+  if (folder) {
+    const auto all = std::count_if(courses.begin(), courses.end(), [](const Course& c) { return c.successes == c.trials; });
+    std::string tally;
+    for (const auto& [name, n] : outcomes) tally += (tally.empty() ? "" : ", ") + fmt::format("{} {}", name, n);
+    fmt::print("total: {} of {} courses succeeded in every trial; {} of {} trials succeeded ({})\n", all, courses.size(), ok,
+               runs.size(), tally);
+  } else {
+    fmt::print("{}: {} of {} trials succeeded\n", runs.front().scenario, ok, runs.size());
+  }
   if (!report_dir.empty()) {
     footfall::sim::WriteScenarioReport(report_dir, runs);
     fmt::print("report: {}/report.json\n", report_dir);

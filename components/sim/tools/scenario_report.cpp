@@ -132,11 +132,25 @@ void DrawComZmp(const ScenarioRunResult& r, const std::string& path) {
   if (!cv::imwrite(path, img)) throw std::runtime_error("cannot write " + path);
 }
 
+// The scenarios of the runs, in first-seen order (a folder run has one per course).
+std::vector<std::string> ScenarioNames(const std::vector<ScenarioRunResult>& runs) {
+  std::vector<std::string> names;
+  for (const auto& r : runs)
+    if (std::find(names.begin(), names.end(), r.scenario) == names.end()) names.push_back(r.scenario);
+  return names;
+}
+
+// Pictures are per trial; with several courses their names carry the course too.
+std::string PicturePrefix(const ScenarioRunResult& r, bool many) {
+  return many ? r.scenario + "_trial_" + std::to_string(r.seed) : "trial_" + std::to_string(r.seed);
+}
+
 }  // namespace
 
 std::string ScenarioReportJson(const std::vector<ScenarioRunResult>& runs) {
   nlohmann::json j;
-  j["scenario"] = runs.empty() ? "" : runs.front().scenario;
+  const std::vector<std::string> names = ScenarioNames(runs);
+  j["scenario"] = names.size() == 1 ? names.front() : fmt::format("{} courses", names.size());
   j["trials"] = runs.size();
   j["successes"] = std::count_if(runs.begin(), runs.end(), [](const auto& r) { return r.outcome == "success"; });
   j["runs"] = nlohmann::json::array();
@@ -147,7 +161,8 @@ std::string ScenarioReportJson(const std::vector<ScenarioRunResult>& runs) {
       zy += std::pow(r.series.zmp[i].y() - r.series.zmp_ref[i].y(), 2);
     }
     const double n = std::max<std::size_t>(1, r.series.zmp.size());
-    j["runs"].push_back({{"seed", r.seed},
+    j["runs"].push_back({{"scenario", r.scenario},
+                         {"seed", r.seed},
                          {"outcome", r.outcome},
                          {"reason", r.reason},
                          {"distance_m", r.distance_m},
@@ -159,6 +174,18 @@ std::string ScenarioReportJson(const std::vector<ScenarioRunResult>& runs) {
                          {"sim_time_s", r.sim_time_s},
                          {"wall_time_s", r.wall_time_s},
                          {"zmp_rms_m", {std::sqrt(zx / n), std::sqrt(zy / n)}}});
+  }
+  // One entry per course (scenario): trials, successes and each outcome.
+  j["courses"] = nlohmann::json::array();
+  for (const auto& name : names) {
+    nlohmann::json c = {{"scenario", name}, {"trials", 0}, {"successes", 0}, {"outcomes", nlohmann::json::array()}};
+    for (const auto& r : runs) {
+      if (r.scenario != name) continue;
+      c["trials"] = c["trials"].get<int>() + 1;
+      if (r.outcome == "success") c["successes"] = c["successes"].get<int>() + 1;
+      c["outcomes"].push_back({{"seed", r.seed}, {"outcome", r.outcome}, {"reason", r.reason}});
+    }
+    j["courses"].push_back(c);
   }
   j["latency_ms"] = {{"mapping", Stats(Concat(runs, &ScenarioRunResult::mapping_us, 1e-3))},
                      {"planning", Stats(Concat(runs, &ScenarioRunResult::planning_us, 1e-3))},
@@ -173,9 +200,10 @@ std::string ScenarioReportJson(const std::vector<ScenarioRunResult>& runs) {
 void WriteScenarioReport(const std::string& dir, const std::vector<ScenarioRunResult>& runs) {
   std::filesystem::create_directories(dir);
   std::ofstream(dir + "/report.json") << ScenarioReportJson(runs) << "\n";
+  const bool many = ScenarioNames(runs).size() > 1;
   for (const auto& r : runs) {
-    DrawFootsteps(r, fmt::format("{}/trial_{}_footsteps.png", dir, r.seed));
-    DrawComZmp(r, fmt::format("{}/trial_{}_com_zmp.png", dir, r.seed));
+    DrawFootsteps(r, fmt::format("{}/{}_footsteps.png", dir, PicturePrefix(r, many)));
+    DrawComZmp(r, fmt::format("{}/{}_com_zmp.png", dir, PicturePrefix(r, many)));
   }
 }
 

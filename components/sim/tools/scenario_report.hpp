@@ -11,7 +11,9 @@
 namespace footfall::sim {
 
 /// Writes report.json, trial_<seed>_footsteps.png and trial_<seed>_com_zmp.png into `dir`
-/// (created if missing). Throws std::runtime_error if a file cannot be written.
+/// (created if missing; with runs of several scenarios, a folder of courses, the pictures
+/// are <scenario>_trial_<seed>_*.png and report.json has one `courses` entry per scenario).
+/// Throws std::runtime_error if a file cannot be written.
 void WriteScenarioReport(const std::string& dir, const std::vector<ScenarioRunResult>& runs);
 
 /// The JSON text of the report (for tests and stdout).
