@@ -13,6 +13,7 @@ set(FOOTFALL_IDL_TYPES
   sensor_msgs/Image sensor_msgs/RegionOfInterest sensor_msgs/CameraInfo
   sensor_msgs/PointField sensor_msgs/PointCloud2 sensor_msgs/JointState sensor_msgs/Imu
   octomap_msgs/Octomap
+  diagnostic_msgs/KeyValue diagnostic_msgs/DiagnosticStatus diagnostic_msgs/DiagnosticArray
   footfall/Footstep footfall/FootstepRequest footfall/FootstepPlan footfall/PlanarRegion
   footfall/TerrainGrid footfall/TerrainMap footfall/RobotState footfall/JointCommand
   footfall/ControllerStatus footfall/WorldState footfall/WalkCommand)
@@ -29,7 +30,9 @@ foreach(entry ${FOOTFALL_IDL_TYPES})
   list(APPEND IDL_FILES ${idl})
   # fastddsgen also writes the files an IDL includes into its output folder; each file is
   # generated into a scratch folder of its own and only its own four files are kept, so
-  # parallel runs never write the same path.
+  # parallel runs never write the same path. Its preprocessor output goes there too (-t):
+  # by default it is /tmp/<Name>.idl.cc, which concurrent builds on one machine overwrite
+  # (seen: PubSubTypes files missing, another tree's paths in the log).
   set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch/${pkg}_${name})
   set(out ${GEN_DIR}/${pkg}/msg)
   set(outputs ${out}/${name}.h ${out}/${name}.cxx ${out}/${name}PubSubTypes.h
@@ -38,7 +41,7 @@ foreach(entry ${FOOTFALL_IDL_TYPES})
   add_custom_command(
     OUTPUT ${outputs}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${scratch} ${out}
-    COMMAND ${FASTDDSGEN} -replace -I ${CMAKE_CURRENT_SOURCE_DIR} -d ${scratch} ${idl} > ${scratch}/fastddsgen.log
+    COMMAND ${FASTDDSGEN} -replace -t ${scratch} -I ${CMAKE_CURRENT_SOURCE_DIR} -d ${scratch} ${idl} > ${scratch}/fastddsgen.log
     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${scratch}/${name}.h ${scratch}/${name}.cxx
             ${scratch}/${name}PubSubTypes.h ${scratch}/${name}PubSubTypes.cxx ${out}
     DEPENDS ${idl}

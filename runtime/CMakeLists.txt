@@ -8,6 +8,7 @@ add_library(footfall_runtime SHARED
   src/context.cpp
   src/dds_inspector.cpp
   src/dds_participant.cpp
+  src/diagnostics.cpp
   src/idl_schema.cpp
   src/latency_histogram.cpp
   src/launch_config.cpp

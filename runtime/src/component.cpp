@@ -72,6 +72,11 @@ std::unique_ptr<Timer> Component::create_wall_timer(double period_s, std::functi
   return context_->timers().Create(ClockType::kWall, SecondsToNs(period_s), strand_, std::move(callback));
 }
 
+Diagnostics& Component::diagnostics() {
+  std::call_once(diagnostics_once_, [this] { diagnostics_ = Diagnostics::ForComponent(*this); });
+  return *diagnostics_;
+}
+
 PeriodicLoop* Component::create_loop(const std::string& name, double period_s,
                                      PeriodicLoop::TickFn tick, RealtimeOptions options) {
   return AddLoop(name, period_s, std::move(tick), options, &context_->clock());

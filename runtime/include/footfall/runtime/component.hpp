@@ -7,10 +7,12 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
 #include "footfall/runtime/context.hpp"
+#include "footfall/runtime/diagnostics.hpp"
 #include "footfall/runtime/logger.hpp"
 #include "footfall/runtime/parameters.hpp"
 #include "footfall/runtime/periodic_loop.hpp"
@@ -112,6 +114,11 @@ class Component {
   /// Posts `task` to this component's strand (runs after its queued callbacks).
   void Post(std::function<void()> task) { strand_->Post(std::move(task)); }
 
+  /// What this component refused and why, on /diagnostics every second of its clock
+  /// (diagnostics.hpp). Created at the first call, from any thread: call it in the
+  /// constructor so the status is published from the start.
+  Diagnostics& diagnostics();
+
  protected:
   std::shared_ptr<Strand> strand_;
 
@@ -127,6 +134,8 @@ class Component {
   std::map<std::string, std::string> remappings_;
   std::map<std::string, QosOverride> qos_overrides_;
   std::vector<std::unique_ptr<PeriodicLoop>> loops_;
+  std::once_flag diagnostics_once_;
+  std::unique_ptr<Diagnostics> diagnostics_;
 };
 
 }  // namespace footfall::runtime

@@ -1,0 +1,185 @@
+#include "footfall/runtime/diagnostics.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cstring>
+
+#include "footfall/runtime/component.hpp"
+
+namespace footfall::runtime {
+
+namespace {
+
+std::string HostName() {
+  char buf[256] = {};
+  if (gethostname(buf, sizeof(buf) - 1) != 0) return "";
+  return buf;
+}
+
+// Cuts `s` to what the reserved string holds, so assigning never allocates.
+std::string_view Cut(std::string_view s) { return s.substr(0, std::min(s.size(), Diagnostics::kMaxReasonChars)); }
+
+diagnostic_msgs::msg::KeyValue Kv(std::string key, std::string value) {
+  diagnostic_msgs::msg::KeyValue kv;
+  kv.key(std::move(key));
+  kv.value(std::move(value));
+  return kv;
+}
+
+}  // namespace
+
+// What a reader on another host can place: system time on the wall clock (hosts share no
+// monotonic epoch), simulated time when the graph runs on it.
+Time Diagnostics::StampNow() const {
+  if (clock_ == nullptr) return Time{};
+  return clock_->type() == ClockType::kWall ? SystemTimeNow() : clock_->Now();
+}
+
+Diagnostics::Diagnostics(std::string name, const Clock* clock,
+                         std::shared_ptr<Publisher<diagnostic_msgs::msg::DiagnosticArray>> publisher)
+    : name_(std::move(name)), hardware_id_(HostName()), clock_(clock), publisher_(std::move(publisher)) {
+  entries_.reserve(16);
+  error_message_.reserve(kMaxReasonChars);
+}
+
+Diagnostics::~Diagnostics() {
+  if (timer_) timer_->Cancel();
+}
+
+std::unique_ptr<Diagnostics> Diagnostics::ForComponent(Component& component) {
+  auto d = std::make_unique<Diagnostics>(
+      component.name(), &component.clock(),
+      component.create_publisher<diagnostic_msgs::msg::DiagnosticArray>(kTopic, Qos(), 2));
+  Diagnostics* raw = d.get();
+  // On the component's clock and strand: off the hot path, and deterministic in lock step.
+  d->timer_ = component.create_timer(kPeriodS, [raw] { raw->Publish(); });
+  return d;
+}
+
+Diagnostics::Entry& Diagnostics::Find(const char* what, bool is_reject) {
+  for (auto& e : entries_)
+    if (e.is_reject == is_reject && std::strcmp(e.key.c_str(), what) == 0) return e;
+  // First use of this key: the only allocation it costs.
+  Entry& e = entries_.emplace_back();
+  e.key = what;
+  e.is_reject = is_reject;
+  if (is_reject) e.last_reason.reserve(kMaxReasonChars);
+  return e;
+}
+
+const Diagnostics::Entry* Diagnostics::FindConst(std::string_view what, bool is_reject) const {
+  for (const auto& e : entries_)
+    if (e.is_reject == is_reject && e.key == what) return &e;
+  return nullptr;
+}
+
+std::uint64_t Diagnostics::Reject(const char* what, std::string_view reason) {
+  const Time t = StampNow();
+  std::lock_guard<std::mutex> lock(mutex_);
+  Entry& e = Find(what, true);
+  ++e.total;
+  e.last_reason.assign(Cut(reason));
+  e.last_time = t;
+  ++rejected_in_period_;
+  last_entry_ = static_cast<int>(&e - entries_.data());
+  return e.total;
+}
+
+std::uint64_t Diagnostics::Count(const char* what, std::uint64_t n) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Entry& e = Find(what, false);
+  e.total += n;
+  return e.total;
+}
+
+void Diagnostics::SetError(std::string_view message) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  error_ = true;
+  error_message_.assign(Cut(message));
+}
+
+void Diagnostics::ClearError() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  error_ = false;
+  error_message_.clear();
+}
+
+std::uint64_t Diagnostics::rejected(std::string_view what) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const Entry* e = FindConst(what, true);
+  return e ? e->total : 0;
+}
+
+std::uint64_t Diagnostics::counter(std::string_view what) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const Entry* e = FindConst(what, false);
+  return e ? e->total : 0;
+}
+
+std::string Diagnostics::last_reason(std::string_view what) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const Entry* e = FindConst(what, true);
+  return e ? e->last_reason : std::string();
+}
+
+diagnostic_msgs::msg::DiagnosticStatus Diagnostics::TakeStatus() {
+  std::lock_guard<std::mutex> take(take_mutex_);
+  std::uint64_t in_period = 0;
+  int last = -1;
+  bool error = false;
+  std::string error_message;
+  {
+    // Copy under the lock into reused strings (no allocation once warm), format outside,
+    // so a real-time caller of Reject() never waits for the message to be built.
+    std::lock_guard<std::mutex> lock(mutex_);
+    snapshot_.resize(entries_.size());
+    for (std::size_t i = 0; i < entries_.size(); ++i) {
+      snapshot_[i].key.assign(entries_[i].key);
+      snapshot_[i].is_reject = entries_[i].is_reject;
+      snapshot_[i].total = entries_[i].total;
+      snapshot_[i].last_reason.assign(entries_[i].last_reason);
+      snapshot_[i].last_time = entries_[i].last_time;
+    }
+    in_period = rejected_in_period_;
+    rejected_in_period_ = 0;
+    last = last_entry_;
+    error = error_;
+    if (error) error_message = error_message_;
+  }
+  diagnostic_msgs::msg::DiagnosticStatus s;
+  s.name(name_);
+  s.hardware_id(hardware_id_);
+  if (error) {
+    s.level(kError);
+    s.message(error_message);
+  } else if (in_period > 0 && last >= 0) {
+    s.level(kWarn);
+    const Entry& e = snapshot_[static_cast<std::size_t>(last)];
+    s.message(fmt::format("{} rejected since the last status; last: {}: {}", in_period, e.key, e.last_reason));
+  } else {
+    s.level(kOk);
+    s.message("OK");
+  }
+  for (const Entry& e : snapshot_) {
+    if (e.is_reject) {
+      s.values().push_back(Kv("rejected." + e.key, std::to_string(e.total)));
+      s.values().push_back(Kv("rejected." + e.key + ".last_reason", e.last_reason));
+      s.values().push_back(Kv("rejected." + e.key + ".last_time_s", fmt::format("{:.3f}", e.last_time.seconds())));
+    } else {
+      s.values().push_back(Kv(e.key, std::to_string(e.total)));
+    }
+  }
+  return s;
+}
+
+void Diagnostics::Publish() {
+  auto msg = std::make_shared<diagnostic_msgs::msg::DiagnosticArray>();
+  const Time now = StampNow();
+  msg->header().stamp().sec(static_cast<std::int32_t>(now.ns / kNsPerSecond));
+  msg->header().stamp().nanosec(static_cast<std::uint32_t>(now.ns % kNsPerSecond));
+  msg->status().push_back(TakeStatus());
+  if (publisher_) publisher_->Publish(std::shared_ptr<const diagnostic_msgs::msg::DiagnosticArray>(std::move(msg)));
+}
+
+}  // namespace footfall::runtime
