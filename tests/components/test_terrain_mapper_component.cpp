@@ -1,5 +1,7 @@
-// terrain_mapper adapter: a depth frame it cannot use gives an empty TerrainMap that says
-// why (or, without a VIO pose, is dropped and logged), never the previous map again; a
+// terrain_mapper adapter: a depth frame it cannot use (undecodable, in another frame,
+// stale) gives an empty TerrainMap that says why (or, without a VIO pose, is dropped and
+// logged), never the previous map again; inputs in the wrong frame are refused; every
+// refusal is counted on /diagnostics; maps good and empty are numbered by one counter; a
 // good frame gives a map in the levelled base frame even when the pelvis is tilted.
 #include <gtest/gtest.h>
 
@@ -62,19 +64,23 @@ geometry_msgs::msg::PoseStamped PoseAt(double stamp, const Eigen::Isometry3d& T)
 
 class TerrainMapperComponentTest : public ::testing::Test {
  protected:
+  virtual std::map<std::string, runtime::ParameterValue> Params() const { return {{"publish_points", false}}; }
+
   void SetUp() override {
-    mapper_ = &g_.Add("footfall::mapping::TerrainMapperComponent", "terrain_mapper", {{"publish_points", false}});
+    mapper_ = &g_.Add("footfall::mapping::TerrainMapperComponent", "terrain_mapper", Params());
     log_ = std::make_unique<LogCapture>(mapper_->logger());
     info_pub_ = &g_.Pub<sensor_msgs::msg::CameraInfo>("/camera/depth/camera_info", QosProfile::Latched());
     image_pub_ = &g_.Pub<sensor_msgs::msg::Image>("/camera/depth/image_raw", QosProfile::BestEffort(2));
     pelvis_pub_ = &g_.Pub<geometry_msgs::msg::PoseStamped>("/vio/pose", QosProfile::BestEffort(10));
     camera_pub_ = &g_.Pub<geometry_msgs::msg::PoseStamped>("/vio/camera_pose", QosProfile::BestEffort(10));
     maps_ = &g_.Capture<footfall::msg::TerrainMap>("/terrain/map", QosProfile::Reliable(8));
+    diagnostics_ = &g_.Capture<diagnostic_msgs::msg::DiagnosticArray>("/diagnostics", runtime::Diagnostics::Qos());
     g_.Start();
   }
 
   // Pelvis 0.8 m up, pitched by `pitch` rad; the camera 1 m up at x = 0.5 looking down.
-  void PublishPoses(double stamp, double pitch = 0.0) {
+  void PublishPoses(double stamp, double pitch = 0.0, const std::string& pelvis_frame = "vio_odom",
+                    const std::string& camera_frame = "vio_odom") {
     Eigen::Isometry3d pelvis = Eigen::Isometry3d::Identity();
     pelvis.translation() = Eigen::Vector3d(0, 0, 0.8);
     pelvis.linear() = Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()).toRotationMatrix();
@@ -82,8 +88,12 @@ class TerrainMapperComponentTest : public ::testing::Test {
     camera.translation() = Eigen::Vector3d(0.5, 0, 1.0);
     camera.linear() = LookingDown();
     for (double t : {stamp - 0.005, stamp + 0.005}) {
-      g_.Publish(*pelvis_pub_, PoseAt(t, pelvis));
-      g_.Publish(*camera_pub_, PoseAt(t, camera));
+      auto p = PoseAt(t, pelvis);
+      p.header().frame_id(pelvis_frame);
+      g_.Publish(*pelvis_pub_, p);
+      auto c = PoseAt(t, camera);
+      c.header().frame_id(camera_frame);
+      g_.Publish(*camera_pub_, c);
     }
     g_.Spin();
   }
@@ -110,6 +120,13 @@ class TerrainMapperComponentTest : public ::testing::Test {
     EXPECT_EQ(m->grid().width() * m->grid().height(), 0u);
   }
 
+  // No map published so far is a good one.
+  void ExpectNoGoodMap() const {
+    for (const auto& m : maps_->messages) EXPECT_TRUE(m->empty()) << "a map was built from a refused input";
+  }
+
+  runtime::Diagnostics& diag() { return mapper_->diagnostics(); }
+
   Graph g_;
   runtime::Component* mapper_ = nullptr;
   std::unique_ptr<LogCapture> log_;
@@ -117,6 +134,7 @@ class TerrainMapperComponentTest : public ::testing::Test {
   runtime::Publisher<sensor_msgs::msg::Image>* image_pub_ = nullptr;
   runtime::Publisher<geometry_msgs::msg::PoseStamped>*pelvis_pub_ = nullptr, *camera_pub_ = nullptr;
   Inbox<footfall::msg::TerrainMap>* maps_ = nullptr;
+  Inbox<diagnostic_msgs::msg::DiagnosticArray>* diagnostics_ = nullptr;
 };
 
 TEST_F(TerrainMapperComponentTest, GoodFrameGivesTheFloorInTheLevelledBaseFrame) {
@@ -307,6 +325,146 @@ TEST_F(TerrainMapperComponentTest, BadCameraInfoIsRefusedAndLogged) {
   g_.Publish(*image_pub_, Depth32(1.0, 1.0f));
   g_.Spin();
   EXPECT_TRUE(maps_->empty()) << "a frame mapped with fx = 0";
+}
+
+// The frames the depth camera and the VIO send (camera_depth_optical, vio_odom) are checked:
+// an image in another frame would be placed with the wrong intrinsics or pose.
+TEST_F(TerrainMapperComponentTest, ImageInAnotherFrameGivesEmptyMapWithReason) {
+  PublishInfo();
+  PublishPoses(1.0);
+  auto img = Depth32(1.0, 1.0f);
+  img.header().frame_id("camera_color_optical");
+  ExpectEmptyWithReason(Frame(img), "frame_id 'camera_color_optical' ('camera_depth_optical' expected)");
+  ExpectNoGoodMap();
+  EXPECT_EQ(diag().rejected("image"), 1u);
+  EXPECT_NE(diag().last_reason("image").find("frame_id 'camera_color_optical'"), std::string::npos) << diag().last_reason("image");
+  EXPECT_TRUE(log_->Contains("frame_id 'camera_color_optical'")) << log_->All();
+}
+
+TEST_F(TerrainMapperComponentTest, CameraInfoInAnotherFrameIsRefused) {
+  auto info = Info();
+  info.header().frame_id("camera_color_optical");
+  g_.Publish(*info_pub_, info);
+  g_.Spin();
+  EXPECT_TRUE(log_->Contains("CameraInfo in frame 'camera_color_optical' refused ('camera_depth_optical' expected)"))
+      << log_->All();
+  EXPECT_EQ(diag().rejected("camera_info"), 1u);
+  PublishPoses(1.0);
+  maps_->clear();
+  g_.Publish(*image_pub_, Depth32(1.0, 1.0f));
+  g_.Spin();
+  EXPECT_TRUE(maps_->empty()) << "a frame mapped with another camera's intrinsics";
+  EXPECT_EQ(diag().rejected("image_dropped"), 1u);
+  EXPECT_NE(diag().last_reason("image_dropped").find("before CameraInfo"), std::string::npos);
+}
+
+TEST_F(TerrainMapperComponentTest, VioPosesInAnotherFrameAreRefused) {
+  PublishInfo();
+  PublishPoses(1.0, 0.0, "map", "vio_odom");  // pelvis poses in the wrong frame
+  EXPECT_EQ(diag().rejected("vio_pose"), 2u);
+  EXPECT_EQ(diag().rejected("vio_camera_pose"), 0u);
+  EXPECT_EQ(diag().last_reason("vio_pose"), "VIO pose in frame 'map' refused ('vio_odom' expected)");
+  EXPECT_TRUE(log_->Contains("VIO pose in frame 'map' refused")) << log_->All();
+  maps_->clear();
+  g_.Publish(*image_pub_, Depth32(1.0, 1.0f));
+  g_.Spin();
+  EXPECT_TRUE(maps_->empty()) << "a map placed with a pose from another frame";
+  // The camera pose topic is checked as well.
+  PublishPoses(2.0, 0.0, "vio_odom", "odom");
+  EXPECT_EQ(diag().rejected("vio_camera_pose"), 2u);
+  g_.Publish(*image_pub_, Depth32(2.0, 1.0f));  // waits for a camera pose that never comes
+  g_.Spin();
+  EXPECT_TRUE(maps_->empty());
+  EXPECT_EQ(diag().rejected("image_dropped"), 1u);
+}
+
+// Stale is measured against the newest VIO pose (max_image_age_s, 0.25 s by default).
+TEST_F(TerrainMapperComponentTest, StaleImageGivesEmptyMapWithReason) {
+  PublishInfo();
+  PublishPoses(1.0);
+  PublishPoses(1.5);  // the robot has moved on: its newest pose is at 1.505 s
+  ExpectEmptyWithReason(Frame(Depth32(1.0, 1.0f)), "stale: stamped 1.000 s, 0.505 s before the newest VIO pose");
+  ExpectNoGoodMap();
+  EXPECT_EQ(diag().rejected("image"), 1u);
+  EXPECT_NE(diag().last_reason("image").find("stale"), std::string::npos);
+  // A fresh frame is mapped again.
+  const auto* m = Frame(Depth32(1.5, 1.0f));
+  ASSERT_NE(m, nullptr);
+  EXPECT_FALSE(m->empty()) << m->empty_reason();
+}
+
+class TerrainMapperLenientAgeTest : public TerrainMapperComponentTest {
+ protected:
+  std::map<std::string, runtime::ParameterValue> Params() const override {
+    return {{"publish_points", false}, {"max_image_age_s", 1.0}};
+  }
+};
+
+// The same frame as above, with max_image_age_s 1 s: a good map (so the refusal above was
+// the age, nothing else).
+TEST_F(TerrainMapperLenientAgeTest, MaxImageAgeIsAParameter) {
+  PublishInfo();
+  PublishPoses(1.0);
+  PublishPoses(1.5);
+  const auto* m = Frame(Depth32(1.0, 1.0f));
+  ASSERT_NE(m, nullptr);
+  EXPECT_FALSE(m->empty()) << m->empty_reason();
+}
+
+// Good and empty maps are numbered by one counter: a planner can order them and never sees
+// two maps with the same number.
+TEST_F(TerrainMapperComponentTest, GoodAndEmptyMapsNeverShareAFrameSeq) {
+  PublishInfo();
+  std::vector<std::uint32_t> seqs;
+  std::vector<bool> empty;
+  auto record = [&](const footfall::msg::TerrainMap* m) {
+    ASSERT_NE(m, nullptr);
+    seqs.push_back(m->frame_seq());
+    empty.push_back(m->empty());
+  };
+  PublishPoses(1.0);
+  record(Frame(Depth32(1.0, 1.0f)));  // good
+  auto bad = Depth32(1.0, 1.0f);
+  bad.encoding("rgb8");
+  record(Frame(bad));  // empty: undecodable
+  PublishPoses(1.1);
+  record(Frame(Depth32(1.1, 1.0f)));  // good
+  record(Frame(Depth32(1.1, std::numeric_limits<float>::quiet_NaN())));  // empty: the core finds no depth
+  PublishPoses(1.5);
+  record(Frame(Depth32(1.1, 1.0f)));  // empty: stale
+  record(Frame(Depth32(1.5, 1.0f)));  // good
+  EXPECT_EQ(empty, (std::vector<bool>{false, true, false, true, true, false}));
+  EXPECT_EQ(seqs, (std::vector<std::uint32_t>{1, 2, 3, 4, 5, 6}));
+  EXPECT_EQ(diag().counter("maps"), 3u);
+  EXPECT_EQ(diag().counter("maps_empty"), 3u);
+  EXPECT_EQ(diag().rejected("image"), 3u) << "undecodable, no valid depth, stale";
+}
+
+// What the mapper refused reaches /diagnostics once a second of its clock, with reasons.
+TEST_F(TerrainMapperComponentTest, RefusalsAreCountedOnDiagnostics) {
+  PublishInfo();
+  PublishPoses(1.0);
+  auto img = Depth32(1.0, 1.0f);
+  img.encoding("rgb8");
+  Frame(img);
+  Frame(Depth32(1.0, 1.0f));
+  g_.AdvanceTo(1.0);
+  ASSERT_EQ(diagnostics_->size(), 1u);
+  ASSERT_EQ(diagnostics_->back().status().size(), 1u);
+  const auto& s = diagnostics_->back().status()[0];
+  EXPECT_EQ(s.name(), "terrain_mapper");
+  EXPECT_EQ(s.level(), runtime::Diagnostics::kWarn);
+  EXPECT_NE(s.message().find("image: bad frame: encoding 'rgb8'"), std::string::npos) << s.message();
+  std::map<std::string, std::string> values;
+  for (const auto& kv : s.values()) values[kv.key()] = kv.value();
+  EXPECT_EQ(values["rejected.image"], "1");
+  EXPECT_EQ(values["rejected.image.last_reason"], "bad frame: encoding 'rgb8' (32FC1 or 16UC1 expected)");
+  EXPECT_EQ(values["maps"], "1");
+  EXPECT_EQ(values["maps_empty"], "1");
+  // A quiet second: OK again.
+  g_.AdvanceTo(2.0);
+  ASSERT_EQ(diagnostics_->size(), 2u);
+  EXPECT_EQ(diagnostics_->back().status()[0].level(), runtime::Diagnostics::kOk);
 }
 
 }  // namespace

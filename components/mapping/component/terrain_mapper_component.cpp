@@ -1,7 +1,11 @@
 // The `terrain_mapper` component (vision host, paper Sec. IV): every depth frame, with
 // the VIO poses at its stamp, becomes a fresh TerrainMap in the levelled base frame (no
 // global map, so a moved stone moves in the next map). Frames without a pose within the
-// tolerance are dropped and counted; bad frames give an empty map flagged as such.
+// tolerance are dropped; bad frames (wrong frame_id, stale, undecodable) give an empty map
+// flagged as such. Every refusal is logged (rate limited) and counted on /diagnostics with
+// its reason: rejected.camera_info, rejected.vio_pose, rejected.vio_camera_pose,
+// rejected.image (answered with an empty map), rejected.image_dropped (no map: no CameraInfo
+// or VIO pose for it); counters maps, maps_empty, vio_pose_jumps.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -47,6 +51,16 @@ class TerrainMapperComponent : public runtime::Component {
     publish_points_ = declare_parameter<bool>("publish_points", true);
     bt_file_ = declare_parameter<std::string>("bt_file", "", {"write the OcTree here (octovis opens it); '' = never"});
     bt_every_ = declare_parameter<int>("bt_every_frames", 30, {"write bt_file every N frames", 1, 100000});
+    camera_frame_ = declare_parameter<std::string>("camera_frame_id", "camera_depth_optical",
+                                                   {"frame_id the depth image and CameraInfo must carry"});
+    odom_frame_ = declare_parameter<std::string>("odom_frame_id", "vio_odom", {"frame_id both VIO poses must carry"});
+    // Relative to the newest VIO pose, not the clock: the poses are the mapper's own
+    // measure of "now" (they share the camera's time base, whatever clock the host runs),
+    // and a frame this far behind them shows a scene the robot has already moved on from.
+    // Below the planner's max_map_age_s (0.5 s), so the mapper says why first.
+    max_image_age_s_ = declare_parameter<double>(
+        "max_image_age_s", 0.25, {"a frame older than the newest VIO pose by more is stale, s", 0.001, 10.0});
+    diagnostics();  // on /diagnostics from the start
     mapper_ = std::make_unique<TerrainMapper>(o);
 
     map_pub_ = create_publisher<footfall::msg::TerrainMap>("/terrain/map", QosProfile::Reliable(1), 4);
@@ -56,10 +70,14 @@ class TerrainMapperComponent : public runtime::Component {
         [this](const std::shared_ptr<const sensor_msgs::msg::CameraInfo>& i) { OnInfo(*i); });
     pelvis_sub_ = create_subscription<geometry_msgs::msg::PoseStamped>(
         "/vio/pose", QosProfile::BestEffort(10),
-        [this](const std::shared_ptr<const geometry_msgs::msg::PoseStamped>& p) { Push(*p, &pelvis_poses_, &newest_pelvis_); });
+        [this](const std::shared_ptr<const geometry_msgs::msg::PoseStamped>& p) {
+          Push(*p, "vio_pose", &pelvis_poses_, &newest_pelvis_);
+        });
     camera_sub_ = create_subscription<geometry_msgs::msg::PoseStamped>(
         "/vio/camera_pose", QosProfile::BestEffort(10),
-        [this](const std::shared_ptr<const geometry_msgs::msg::PoseStamped>& p) { Push(*p, &camera_poses_, &newest_camera_); });
+        [this](const std::shared_ptr<const geometry_msgs::msg::PoseStamped>& p) {
+          Push(*p, "vio_camera_pose", &camera_poses_, &newest_camera_);
+        });
     image_sub_ = create_subscription<sensor_msgs::msg::Image>(
         "/camera/depth/image_raw", QosProfile::BestEffort(2),
         [this](const std::shared_ptr<const sensor_msgs::msg::Image>& img) { OnFrame(img); });
@@ -71,7 +89,13 @@ class TerrainMapperComponent : public runtime::Component {
     // 16384 pixels a side is far beyond any depth camera; more is a corrupt header.
     if (!(k[0] > 0) || !(k[4] > 0) || !std::isfinite(k[0]) || !std::isfinite(k[4]) || !std::isfinite(k[2]) ||
         !std::isfinite(k[5]) || info.width() == 0 || info.height() == 0 || info.width() > 16384 || info.height() > 16384) {
-      logger()->warn("CameraInfo with fx {}, fy {}, {} x {} refused", k[0], k[4], info.width(), info.height());
+      Refuse("camera_info", fmt::format("CameraInfo with fx {}, fy {}, cx {}, cy {}, {} x {} refused", k[0], k[4], k[2], k[5],
+                                        info.width(), info.height()));
+      return;
+    }
+    if (info.header().frame_id() != camera_frame_) {
+      Refuse("camera_info", fmt::format("CameraInfo in frame '{}' refused ('{}' expected)", info.header().frame_id(),
+                                        camera_frame_));
       return;
     }
     intrinsics_.width = static_cast<int>(info.width());
@@ -83,9 +107,15 @@ class TerrainMapperComponent : public runtime::Component {
     has_info_ = true;
   }
 
-  void Push(const geometry_msgs::msg::PoseStamped& p, PoseBuffer* buffer, double* newest) {
+  void Push(const geometry_msgs::msg::PoseStamped& p, const char* what, PoseBuffer* buffer, double* newest) {
     if (!mc::IsValid(p.pose())) {
-      if (++bad_poses_ % 100 == 1) logger()->warn("VIO pose with NaN or a non-unit quaternion refused ({} so far)", bad_poses_);
+      Refuse(what, "VIO pose with NaN or a non-unit quaternion refused", 100);
+      return;
+    }
+    if (p.header().frame_id() != odom_frame_) {
+      // A pose in another frame would place the map wrongly, and mixing frames between
+      // the pelvis and camera topics would tilt it.
+      Refuse(what, fmt::format("VIO pose in frame '{}' refused ('{}' expected)", p.header().frame_id(), odom_frame_), 100);
       return;
     }
     const double t = mc::FromTimeMsg(p.header().stamp());
@@ -109,22 +139,19 @@ class TerrainMapperComponent : public runtime::Component {
       OnImage(*img);
       return;
     }
-    if (pending_) {
-      ++dropped_;
-      if (dropped_ % 30 == 1)
-        logger()->warn("frame at {:.3f} s replaced by a newer one before its VIO pose came: dropped ({} so far)",
-                       mc::FromTimeMsg(pending_->header().stamp()), dropped_);
-    }
+    if (pending_)
+      Refuse("image_dropped", fmt::format("frame at {:.3f} s replaced by a newer one before its VIO pose came: dropped",
+                                  mc::FromTimeMsg(pending_->header().stamp())));
     pending_ = img;
   }
 
   void OnImage(const sensor_msgs::msg::Image& img) {
     if (!has_info_) {
-      if (++dropped_ % 30 == 1) logger()->warn("depth frame before CameraInfo: dropped ({} so far)", dropped_);
+      Refuse("image_dropped", "depth frame before CameraInfo: dropped");
       return;
     }
     const double stamp = mc::FromTimeMsg(img.header().stamp());
-    const std::string why = Decode(img);
+    const std::string why = Check(img);
     auto msg = map_pub_->Borrow();
     if (!why.empty()) {
       // A bad frame gets an answer: an empty map flagged as such, never the old map again.
@@ -134,15 +161,22 @@ class TerrainMapperComponent : public runtime::Component {
     const PoseLookup pelvis = pelvis_poses_.Lookup(stamp, pose_tolerance_s_);
     const PoseLookup camera = camera_poses_.Lookup(stamp, pose_tolerance_s_);
     if (!pelvis.ok || !camera.ok) {
-      ++dropped_;
-      if (dropped_ % 30 == 1)
-        logger()->warn("frame at {:.3f} s has no VIO pose within {} s ({}): dropped ({} so far)", stamp, pose_tolerance_s_,
-                       pelvis.ok ? camera.reason : pelvis.reason, dropped_);
+      Refuse("image_dropped", fmt::format("frame at {:.3f} s has no VIO pose within {} s ({}): dropped", stamp, pose_tolerance_s_,
+                                  pelvis.ok ? camera.reason : pelvis.reason));
+      return;
+    }
+    // Checked once the frame has a pose (one without is dropped above, however old).
+    if (const double age = std::max(newest_pelvis_, newest_camera_) - stamp; age > max_image_age_s_) {
+      PublishEmpty(stamp, fmt::format("bad frame: stale: stamped {:.3f} s, {:.3f} s before the newest VIO pose (max_image_age_s {})",
+                                      stamp, age, max_image_age_s_), msg);
       return;
     }
     if (has_last_pose_) {
       const PoseJump jump = CheckPoseJump(last_pose_, {stamp, pelvis.pose}, jump_limits_);
-      if (jump.jumped) logger()->warn("VIO pose jump: {}", jump.reason);
+      if (jump.jumped) {
+        diagnostics().Count("vio_pose_jumps");
+        logger()->warn("VIO pose jump: {}", jump.reason);
+      }
     }
     last_pose_ = {stamp, pelvis.pose};
     has_last_pose_ = true;
@@ -155,6 +189,18 @@ class TerrainMapperComponent : public runtime::Component {
     // the planner places with LevelledFrame(base_pose)); the pelvis frame itself pitches
     // and rolls a few degrees every step, which would tilt the map.
     mapper_->Process(frame, LevelledFrame(pelvis.pose).inverse() * camera.pose, &map_);
+    // The published sequence counts every map this component sends, good or empty, so
+    // an empty map's number never repeats a good one's (the core counts only its frames).
+    map_.frame_seq = ++map_seq_;
+    if (map_.status == MapStatus::kOk) {
+      diagnostics().Count("maps");
+    } else {
+      diagnostics().Count("maps_empty");
+      // The core refused the frame itself (no valid depth, a bad pose); an empty map for
+      // terrain with nothing steppable on it is an answer, not a refusal.
+      if (map_.status == MapStatus::kBadFrame || map_.status == MapStatus::kBadPose || map_.status == MapStatus::kNoValidDepth)
+        Refuse("image", "bad frame: " + map_.empty_reason);
+    }
     MapToMsg(map_, pelvis.pose, msg.get());
     map_pub_->Publish(std::move(msg));
     if (publish_points_ && map_.status == MapStatus::kOk) {
@@ -164,6 +210,14 @@ class TerrainMapperComponent : public runtime::Component {
     }
     if (!bt_file_.empty() && map_.frame_seq % static_cast<std::uint32_t>(bt_every_) == 0 && !mapper_->WriteOctreeFile(bt_file_))
       logger()->warn("cannot write '{}'", bt_file_);
+  }
+
+  // "" when the frame is in the camera's frame and readable (then depth_ holds it as float
+  // metres), else why not.
+  std::string Check(const sensor_msgs::msg::Image& img) {
+    if (img.header().frame_id() != camera_frame_)
+      return fmt::format("frame_id '{}' ('{}' expected)", img.header().frame_id(), camera_frame_);
+    return Decode(img);
   }
 
   // The image as float metres in depth_; "" or why it cannot be read.
@@ -194,10 +248,17 @@ class TerrainMapperComponent : public runtime::Component {
     empty.geometry.stamp_s = stamp;
     empty.status = MapStatus::kBadFrame;
     empty.empty_reason = reason;
-    empty.frame_seq = ++bad_frames_;
+    empty.frame_seq = ++map_seq_;
     MapToMsg(empty, Eigen::Isometry3d::Identity(), msg.get());
     map_pub_->Publish(std::move(msg));
-    if (bad_frames_ % 30 == 1) logger()->warn("{} ({} bad frames so far)", reason, bad_frames_);
+    diagnostics().Count("maps_empty");
+    Refuse("image", reason);
+  }
+
+  // Counts the refusal of `what` on /diagnostics and logs the 1st, (every+1)th, ... one.
+  void Refuse(const char* what, const std::string& reason, std::uint64_t every = 30) {
+    const std::uint64_t n = diagnostics().Reject(what, reason);
+    if (n % every == 1 || every == 1) logger()->warn("{} ({} {} refusals so far)", reason, n, what);
   }
 
   std::unique_ptr<TerrainMapper> mapper_;
@@ -213,10 +274,11 @@ class TerrainMapperComponent : public runtime::Component {
   StampedPose last_pose_;
   bool has_last_pose_ = false;
   std::vector<float> depth_;
-  std::uint64_t dropped_ = 0, bad_poses_ = 0;
+  std::string camera_frame_, odom_frame_;
+  double max_image_age_s_ = 0.25;
   double newest_pelvis_ = -1e300, newest_camera_ = -1e300;  // newest VIO stamps, s
   std::shared_ptr<const sensor_msgs::msg::Image> pending_;   // a frame waiting for its pose
-  std::uint32_t bad_frames_ = 0;
+  std::uint32_t map_seq_ = 0;  // maps published, good or empty: each map's frame_seq
   std::shared_ptr<runtime::Publisher<footfall::msg::TerrainMap>> map_pub_;
   std::shared_ptr<runtime::Publisher<sensor_msgs::msg::PointCloud2>> points_pub_;
   std::shared_ptr<runtime::Subscription<sensor_msgs::msg::CameraInfo>> info_sub_;
