@@ -1,5 +1,6 @@
 // depth_camera adapter: renders only from a recent, valid WorldState; a stale or malformed
-// one gives no frame (and a log line), never a frame from a garbage pose.
+// one gives no frame (and a log line, and a count with its reason on /diagnostics), never a
+// frame from a garbage pose.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -107,6 +108,9 @@ TEST_F(DepthCameraComponentTest, StaleWorldGivesNoFrame) {
   WorldThenRun(World(0.5), 1.0);  // 0.3 s old; max_world_age_s is 0.1
   EXPECT_TRUE(images_->empty());
   EXPECT_TRUE(log_->Contains("old: no frame")) << log_->All();
+  EXPECT_GE(camera_->diagnostics().rejected("world_state"), 5u) << "one per 30 Hz capture from 0.8 to 1.0 s";
+  EXPECT_NE(camera_->diagnostics().last_reason("world_state").find("s old: no frame (max_world_age_s 0.1)"), std::string::npos)
+      << camera_->diagnostics().last_reason("world_state");
 }
 
 TEST_F(DepthCameraComponentTest, InvalidCameraPoseGivesNoFrame) {
@@ -117,6 +121,7 @@ TEST_F(DepthCameraComponentTest, InvalidCameraPoseGivesNoFrame) {
   WorldThenRun(w, 1.0);
   EXPECT_TRUE(images_->empty());
   EXPECT_TRUE(log_->Contains("invalid camera pose")) << log_->All();
+  EXPECT_EQ(camera_->diagnostics().last_reason("world_state"), "WorldState refused: invalid camera pose");
 }
 
 // Each case in its own graph: refusals are logged on the 1st, 31st, ... (rate limited).
@@ -128,9 +133,14 @@ TEST_F(DepthCameraComponentTest, BoxWithNonPositiveSizeGivesNoFrame) {
   WorldThenRun(w, 1.0);
   EXPECT_TRUE(images_->empty());
   EXPECT_TRUE(log_->Contains("box 'floor' has a non-positive size")) << log_->All();
+  EXPECT_NE(camera_->diagnostics().last_reason("world_state").find("box 'floor' has a non-positive size"), std::string::npos);
+  const std::uint64_t refused = camera_->diagnostics().rejected("world_state");
+  EXPECT_GE(refused, 1u);
   // The next good WorldState is used again.
   WorldThenRun(World(1.0), 1.05);
   EXPECT_FALSE(images_->empty());
+  EXPECT_EQ(camera_->diagnostics().rejected("world_state"), refused);
+  EXPECT_EQ(camera_->diagnostics().counter("frames"), images_->size());
 }
 
 TEST_F(DepthCameraComponentTest, BoxWithInvalidPoseGivesNoFrame) {
@@ -151,6 +161,26 @@ TEST_F(DepthCameraComponentTest, WorldWithoutBoxesGivesNoFrame) {
   WorldThenRun(w, 1.0);
   EXPECT_TRUE(images_->empty());
   EXPECT_TRUE(log_->Contains("no terrain boxes")) << log_->All();
+  EXPECT_NE(camera_->diagnostics().last_reason("world_state").find("no terrain boxes"), std::string::npos);
+}
+
+TEST_F(DepthCameraComponentTest, RefusalsAreCountedOnDiagnostics) {
+  Make();
+  auto& diags = g_.Capture<diagnostic_msgs::msg::DiagnosticArray>("/diagnostics", runtime::Diagnostics::Qos());
+  RunTo(0.8);
+  WorldThenRun(World(0.5), 1.02);  // stale at every capture
+  ASSERT_EQ(diags.size(), 1u);
+  const auto& s = diags.back().status()[0];
+  EXPECT_EQ(s.name(), "depth_camera");
+  EXPECT_EQ(s.level(), runtime::Diagnostics::kWarn);
+  EXPECT_NE(s.message().find("world_state: WorldState is"), std::string::npos) << s.message();
+  std::map<std::string, std::string> values;
+  for (const auto& kv : s.values()) values[kv.key()] = kv.value();
+  // Every capture from 0.8 s to the status at 1.0 s was refused (later ones count later).
+  EXPECT_GE(std::stoull(values["rejected.world_state"]), 5u);
+  EXPECT_LE(std::stoull(values["rejected.world_state"]), camera_->diagnostics().rejected("world_state"));
+  EXPECT_NE(values["rejected.world_state.last_reason"].find("s old: no frame"), std::string::npos);
+  EXPECT_EQ(values.count("frames"), 0u) << "no frame was made";
 }
 
 }  // namespace

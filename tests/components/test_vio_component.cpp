@@ -1,5 +1,6 @@
 // vio adapter: poses only from a valid WorldState, each world stamp once (a VIO does not
-// repeat an old pose as new), the camera pose rigidly tied to the pelvis estimate.
+// repeat an old pose as new), the camera pose rigidly tied to the pelvis estimate; each
+// refused WorldState counted with its reason on /diagnostics.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -65,11 +66,14 @@ TEST_F(VioComponentTest, InvalidPelvisOrCameraPoseIsRefused) {
   EXPECT_TRUE(pelvis_->empty());
   EXPECT_TRUE(camera_->empty());
   EXPECT_TRUE(log_->Contains("invalid pelvis or camera pose refused")) << log_->All();
+  EXPECT_EQ(vio_->diagnostics().last_reason("world_state"), "WorldState with an invalid pelvis or camera pose refused: pelvis");
   auto c = World(0.06);
   c.camera().orientation().z(0.7);  // not a unit quaternion
   WorldThenRun(c, 0.1);
   EXPECT_TRUE(pelvis_->empty());
   EXPECT_TRUE(camera_->empty());
+  EXPECT_EQ(vio_->diagnostics().last_reason("world_state"), "WorldState with an invalid pelvis or camera pose refused: camera");
+  EXPECT_EQ(vio_->diagnostics().rejected("world_state"), 2u);
   // A good world afterwards is reported.
   WorldThenRun(World(0.11), 0.15);
   EXPECT_EQ(pelvis_->size(), 1u);
@@ -89,6 +93,30 @@ TEST_F(VioComponentTest, WorldGoingBackInTimeGivesNoPose) {
   ASSERT_EQ(pelvis_->size(), 1u);
   WorldThenRun(World(0.03), 0.1);
   EXPECT_EQ(pelvis_->size(), 1u);
+  EXPECT_EQ(vio_->diagnostics().rejected("world_state"), 1u);
+  EXPECT_EQ(vio_->diagnostics().last_reason("world_state"),
+            "WorldState stamped 0.030 s, before the previous one at 0.040 s, refused");
+  // The same stamp again is not a refusal: nothing new, nothing sent.
+  WorldThenRun(World(0.04), 0.15);
+  EXPECT_EQ(pelvis_->size(), 1u);
+  EXPECT_EQ(vio_->diagnostics().rejected("world_state"), 1u);
+}
+
+TEST_F(VioComponentTest, RefusalsAreCountedOnDiagnostics) {
+  auto& diags = g_.Capture<diagnostic_msgs::msg::DiagnosticArray>("/diagnostics", runtime::Diagnostics::Qos());
+  WorldThenRun(World(0.01), 0.05);
+  auto w = World(0.06);
+  w.pelvis().position().y(kNaN);
+  WorldThenRun(w, 1.0);
+  ASSERT_EQ(diags.size(), 1u);
+  const auto& s = diags.back().status()[0];
+  EXPECT_EQ(s.name(), "vio");
+  EXPECT_EQ(s.level(), runtime::Diagnostics::kWarn);
+  std::map<std::string, std::string> values;
+  for (const auto& kv : s.values()) values[kv.key()] = kv.value();
+  EXPECT_EQ(values["rejected.world_state"], "1");
+  EXPECT_EQ(values["rejected.world_state.last_reason"], "WorldState with an invalid pelvis or camera pose refused: pelvis");
+  EXPECT_EQ(values["poses"], "1");
 }
 
 }  // namespace

@@ -1,7 +1,11 @@
 // The `depth_camera` component (vision host): a Kinect Azure-like depth image ray cast
 // against the terrain as WorldState reports it, from the head camera's pose, at 30 Hz on
 // the component's clock. Publishes sensor_msgs/Image (32FC1 metres, NaN = no return, or
-// 16UC1 millimetres, 0 = no return) and a latched CameraInfo.
+// 16UC1 millimetres, 0 = no return) and a latched CameraInfo. A stale or malformed
+// WorldState gives no frame; each refusal is logged (rate limited) and counted on
+// /diagnostics as rejected.world_state with its reason; the counter `frames` counts images.
+#include <fmt/format.h>
+
 #include <cstring>
 
 #include "footfall/runtime/component_registry.hpp"
@@ -29,6 +33,7 @@ class DepthCameraComponent : public runtime::Component {
     encoding_ = declare_parameter<std::string>("encoding", "32FC1", {"image encoding", {}, {}, {"32FC1", "16UC1"}});
     max_world_age_s_ = declare_parameter<double>("max_world_age_s", 0.1, {"older WorldState is stale, s", 0.001, 10.0});
     camera_ = std::make_unique<DepthCamera>(m);
+    diagnostics();  // on /diagnostics from the start
 
     image_pub_ = create_publisher<sensor_msgs::msg::Image>("/camera/depth/image_raw", QosProfile::BestEffort(2), 4);
     info_pub_ = create_publisher<sensor_msgs::msg::CameraInfo>("/camera/depth/camera_info", QosProfile::Latched());
@@ -60,15 +65,16 @@ class DepthCameraComponent : public runtime::Component {
     if (!world_) return;  // nothing to see yet
     const double stamp = mc::FromTimeMsg(world_->header().stamp());
     if (now().seconds() - stamp > max_world_age_s_) {
-      if (++stale_ % 30 == 1) logger()->warn("WorldState is {:.3f} s old: no frame ({} so far)", now().seconds() - stamp, stale_);
+      Refuse(fmt::format("WorldState is {:.3f} s old: no frame (max_world_age_s {})", now().seconds() - stamp,
+                         max_world_age_s_));
       return;
     }
     if (const std::string why = BoxesFromWorld(*world_, &boxes_); !why.empty()) {
-      if (++rejected_ % 30 == 1) logger()->warn("WorldState refused: {} ({} so far)", why, rejected_);
+      Refuse("WorldState refused: " + why);
       return;
     }
     if (!mc::IsValid(world_->camera())) {
-      if (++rejected_ % 30 == 1) logger()->warn("WorldState refused: invalid camera pose ({} so far)", rejected_);
+      Refuse("WorldState refused: invalid camera pose");
       return;
     }
     camera_->Render(boxes_, mc::FromMsg(world_->camera()), &depth_);
@@ -92,6 +98,13 @@ class DepthCameraComponent : public runtime::Component {
     }
     image_pub_->Publish(std::move(img));
     ++frames_;
+    diagnostics().Count("frames");
+  }
+
+  // Counts the refusal on /diagnostics; logs the 1st, 31st, ... (one a second at 30 Hz).
+  void Refuse(const std::string& reason) {
+    const std::uint64_t n = diagnostics().Reject("world_state", reason);
+    if (n % 30 == 1) logger()->warn("{} ({} so far)", reason, n);
   }
 
   std::unique_ptr<DepthCamera> camera_;
@@ -101,7 +114,7 @@ class DepthCameraComponent : public runtime::Component {
   std::vector<Box> boxes_;
   std::vector<float> depth_;
   std::vector<std::uint16_t> mm_;
-  std::uint64_t frames_ = 0, stale_ = 0, rejected_ = 0;
+  std::uint64_t frames_ = 0;
   std::shared_ptr<runtime::Publisher<sensor_msgs::msg::Image>> image_pub_;
   std::shared_ptr<runtime::Publisher<sensor_msgs::msg::CameraInfo>> info_pub_;
   std::shared_ptr<runtime::Subscription<footfall::msg::WorldState>> world_sub_;

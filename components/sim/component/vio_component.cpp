@@ -1,7 +1,12 @@
 // The `vio` component (vision host): the pelvis pose and the depth camera's pose at
 // 200 Hz with the noise and drift of a T265-like VIO (VioModel), in its own odometry
 // frame. Both come from one estimate (the camera is rigid on the torso), so the mapper
-// and planner can relate camera frames to the robot's base.
+// and planner can relate camera frames to the robot's base. A WorldState with an invalid
+// pose, or stamped before the previous one, is refused: logged (rate limited) and counted
+// on /diagnostics as rejected.world_state with its reason; the counter `poses` counts
+// estimates published.
+#include <fmt/format.h>
+
 #include "footfall/runtime/component_registry.hpp"
 #include "footfall/sim/vio_model.hpp"
 #include "world_boxes.hpp"
@@ -22,6 +27,7 @@ class VioComponent : public runtime::Component {
     v.yaw_random_walk = declare_parameter<double>("yaw_random_walk", 0.001, {"drift, rad/sqrt(s)", 0.0, 1.0});
     v.seed = static_cast<std::uint64_t>(declare_parameter<int>("seed", 1, {"noise seed", 0, 2e9}));
     vio_ = std::make_unique<VioModel>(v);
+    diagnostics();  // on /diagnostics from the start
     pelvis_pub_ = create_publisher<geometry_msgs::msg::PoseStamped>("/vio/pose", QosProfile::BestEffort(10), 8);
     camera_pub_ = create_publisher<geometry_msgs::msg::PoseStamped>("/vio/camera_pose", QosProfile::BestEffort(10), 8);
     world_sub_ = create_subscription<footfall::msg::WorldState>(
@@ -33,7 +39,14 @@ class VioComponent : public runtime::Component {
  private:
   void OnWorld(const std::shared_ptr<const footfall::msg::WorldState>& w) {
     if (!mc::IsValid(w->pelvis()) || !mc::IsValid(w->camera())) {
-      if (++rejected_ % 100 == 1) logger()->warn("WorldState with an invalid pelvis or camera pose refused ({} so far)", rejected_);
+      Refuse(!mc::IsValid(w->pelvis()) ? "WorldState with an invalid pelvis or camera pose refused: pelvis"
+                                       : "WorldState with an invalid pelvis or camera pose refused: camera");
+      return;
+    }
+    // Time going backwards is a refusal, not "nothing new": the previous world stays.
+    if (world_ && mc::FromTimeMsg(w->header().stamp()) < mc::FromTimeMsg(world_->header().stamp())) {
+      Refuse(fmt::format("WorldState stamped {:.3f} s, before the previous one at {:.3f} s, refused",
+                         mc::FromTimeMsg(w->header().stamp()), mc::FromTimeMsg(world_->header().stamp())));
       return;
     }
     world_ = w;
@@ -49,6 +62,13 @@ class VioComponent : public runtime::Component {
     const Eigen::Isometry3d est = vio_->Update(t, pelvis);
     Publish(pelvis_pub_, est, t, "pelvis");
     Publish(camera_pub_, est * pelvis_T_camera, t, "camera_depth_optical");
+    diagnostics().Count("poses");
+  }
+
+  // Counts the refusal on /diagnostics; logs the 1st, 101st, ...
+  void Refuse(const std::string& reason) {
+    const std::uint64_t n = diagnostics().Reject("world_state", reason);
+    if (n % 100 == 1) logger()->warn("{} ({} so far)", reason, n);
   }
 
   void Publish(const std::shared_ptr<runtime::Publisher<geometry_msgs::msg::PoseStamped>>& pub,
@@ -64,7 +84,6 @@ class VioComponent : public runtime::Component {
   std::unique_ptr<VioModel> vio_;
   std::shared_ptr<const footfall::msg::WorldState> world_;
   double last_t_ = -1.0;
-  std::uint64_t rejected_ = 0;
   std::shared_ptr<runtime::Publisher<geometry_msgs::msg::PoseStamped>> pelvis_pub_, camera_pub_;
   std::shared_ptr<runtime::Subscription<footfall::msg::WorldState>> world_sub_;
   std::unique_ptr<runtime::Timer> timer_;
