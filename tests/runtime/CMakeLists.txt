@@ -13,6 +13,9 @@ footfall_add_gtest(NAME test_runtime_launch_validation SOURCES test_launch_valid
 footfall_add_gtest(NAME test_runtime_graph_build SOURCES test_graph_build.cpp LIBS ${RT_LIBS})
 footfall_add_gtest(NAME test_runtime_idl_schema SOURCES test_idl_schema.cpp LIBS ${RT_LIBS})
 footfall_add_gtest(NAME test_runtime_processes SOURCES test_processes.cpp LIBS ${RT_LIBS} TIMEOUT 180)
+footfall_add_gtest(NAME test_runtime_diagnostics SOURCES test_diagnostics.cpp LIBS ${RT_LIBS} TIMEOUT 120)
+target_include_directories(test_runtime_diagnostics PRIVATE fixtures)
+add_dependencies(test_runtime_diagnostics footfall)
 target_include_directories(test_runtime_processes PRIVATE fixtures)
 target_include_directories(test_runtime_idl_schema PRIVATE fixtures)
 add_dependencies(test_runtime_processes footfall footfall_test_components footfall_sim_components
