@@ -229,6 +229,27 @@ TEST_F(WalkingControllerComponentTest, SecondPlanWriterReplayingTheLiveRequestIs
   EXPECT_FALSE(st.planner_writer().empty());
 }
 
+// Every refusal is on /diagnostics too, with its reason and count, for a ROS user's tools.
+TEST_F(WalkingControllerComponentTest, RefusedPlansAreCountedOnDiagnostics) {
+  auto& diag = g_.Capture<diagnostic_msgs::msg::DiagnosticArray>("/diagnostics", QosProfile::Reliable(10));
+  const auto r = WaitForRequest();
+  auto p = PlanFor(r);
+  p.header().frame_id("world");
+  SendPlan(p);
+  Run(600);  // past one diagnostics period (1 s of simulated time)
+  bool found = false, reason = false;
+  for (const auto& a : diag.messages)
+    for (const auto& st : a->status()) {
+      if (st.name() != "walking_controller") continue;
+      for (const auto& kv : st.values()) {
+        if (kv.key() == "rejected.plan" && kv.value() == "1") found = true;
+        if (kv.key() == "rejected.plan.last_reason" && kv.value().find("frame 'world'") != std::string::npos) reason = true;
+      }
+    }
+  EXPECT_TRUE(reason) << "the reason did not name the frame";
+  EXPECT_TRUE(found) << "no rejected.plan = 1 from walking_controller on /diagnostics (" << diag.messages.size() << " arrays)";
+}
+
 TEST_F(WalkingControllerComponentTest, DuplicateAndOlderRevisionsAreIgnored) {
   const auto r = WaitForRequest();
   auto p = PlanFor(r);

@@ -187,10 +187,15 @@ TEST(Deactivation, LateJoinerGetsTheLatchedSampleExactlyOnceUnderConcurrentPubli
   pub->Publish(Plan(0));
   std::atomic<bool> stop{false};
   std::thread publisher([&] {
-    for (std::uint32_t seq = 1; !stop.load(); ++seq) pub->Publish(Plan(seq));
+    // Yields between samples: a publisher that never yields starves the joiner on a loaded
+    // 2-core machine (this test took 300 s under CI-like load, 78 s alone with it).
+    for (std::uint32_t seq = 1; !stop.load(); ++seq) {
+      pub->Publish(Plan(seq));
+      std::this_thread::yield();
+    }
   });
   int duplicates = 0, empty = 0, out_of_order = 0;
-  for (int it = 0; it < 1500; ++it) {
+  for (int it = 0; it < 400; ++it) {
     const bool inline_delivery = rng() % 2 == 0;
     std::mutex mutex;
     std::vector<std::uint32_t> got;

@@ -13,6 +13,7 @@
 #include <signal.h>
 
 #include <chrono>
+#include <cstdio>
 #include <fstream>
 #include <functional>
 #include <mutex>
@@ -69,6 +70,27 @@ class Watcher : public fr::Component {
     std::lock_guard<std::mutex> lock(mutex_);
     return world_;
   }
+  /// From now on, every plan the planner sends is answered by a forged copy from this
+  /// process: the same request, revision + 1, its landing moved 15 cm forward.
+  void StartForging() {
+    forged_pub_ = create_publisher<footfall::msg::FootstepPlan>("/planning/footsteps", fr::QosProfile::Reliable(4), 8);
+    plan_sub_ = create_subscription<footfall::msg::FootstepPlan>(
+        "/planning/footsteps", fr::QosProfile::Reliable(4),
+        [this](const std::shared_ptr<const footfall::msg::FootstepPlan>& p, const fr::MessageInfo& info) {
+          if (!info.from_dds || p->status() != 0 || p->steps().empty()) return;  // not our own forgeries
+          auto forged = std::make_shared<footfall::msg::FootstepPlan>(*p);
+          forged->revision(p->revision() + 1);
+          auto& pos = forged->steps()[0].pose().position();
+          pos.x(pos.x() + 0.15);
+          forged_pub_->Publish(std::shared_ptr<const footfall::msg::FootstepPlan>(std::move(forged)));
+          std::lock_guard<std::mutex> lock(mutex_);
+          ++forged_;
+        });
+  }
+  int forged() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return forged_;
+  }
   bool saw_lost() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return saw_lost_;
@@ -79,6 +101,9 @@ class Watcher : public fr::Component {
   std::shared_ptr<const footfall::msg::ControllerStatus> status_;
   std::shared_ptr<const footfall::msg::WorldState> world_;
   bool saw_lost_ = false;
+  int forged_ = 0;
+  std::shared_ptr<fr::Publisher<footfall::msg::FootstepPlan>> forged_pub_;
+  std::shared_ptr<fr::Subscription<footfall::msg::FootstepPlan>> plan_sub_;
   std::shared_ptr<fr::Subscription<footfall::msg::ControllerStatus>> status_sub_;
   std::shared_ptr<fr::Subscription<footfall::msg::WorldState>> world_sub_;
 };
@@ -172,9 +197,13 @@ class TwoHostFaults : public ::testing::Test {
 TEST_F(TwoHostFaults, VisionHostKilledMidWalkRobotStandsThenWalksOnWhenItReturns) {
   WalkOntoTheStones();
   vision_->Kill(SIGKILL);
+  const auto killed = std::chrono::steady_clock::now();
   const unsigned at_kill = Steps();
   ASSERT_TRUE(WaitFor([&] { return StandingWithPlannerLost(); }, 10)) << "steps " << Steps() << ", " << Outcome() << Logs();
+  const double to_stand = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count();
   EXPECT_LE(Steps(), at_kill + 3) << "walked on blind";
+  std::printf("[fault] vision host SIGKILL at step %u: standing, planner lost, after %.2f s and %u more steps\n", at_kill, to_stand,
+              Steps() - at_kill);
   const unsigned stood_at = Steps();
   std::this_thread::sleep_for(std::chrono::seconds(2));
   EXPECT_EQ(watcher_->world()->outcome(), "running") << Outcome() << Logs();
@@ -182,7 +211,12 @@ TEST_F(TwoHostFaults, VisionHostKilledMidWalkRobotStandsThenWalksOnWhenItReturns
   const std::string motion_log = Slurp(dir_ + "/motion_host1.log");
   EXPECT_NE(motion_log.find("planner lost"), std::string::npos) << Logs();
   StartVision();
+  const auto restarted = std::chrono::steady_clock::now();
+  const bool walking_again = WaitFor([&] { return Steps() > stood_at; }, 30);
+  const double to_walk = std::chrono::duration<double>(std::chrono::steady_clock::now() - restarted).count();
+  ASSERT_TRUE(walking_again) << "no step after the vision host came back" << Logs();
   ASSERT_TRUE(WaitFor([&] { return watcher_->world()->outcome() != "running"; }, 80)) << Outcome() << Logs();
+  std::printf("[fault] vision host restarted: first step after %.2f s; outcome %s\n", to_walk, Outcome().c_str());
   EXPECT_EQ(watcher_->world()->outcome(), "success") << Outcome() << Logs();
   EXPECT_FALSE(watcher_->status()->planner_lost());
   EXPECT_NE(Slurp(dir_ + "/motion_host1.log").find("planner back"), std::string::npos) << Logs();
@@ -199,7 +233,28 @@ TEST_F(TwoHostFaults, LinkCutForTwoSecondsRobotStandsThenWalksOn) {
   EXPECT_TRUE(stood || watcher_->saw_lost()) << "the controller never said it lost its planner" << Logs();
   EXPECT_LE(steps_in_cut, 3u) << "walked on blind";
   ASSERT_TRUE(WaitFor([&] { return watcher_->world()->outcome() != "running"; }, 80)) << Outcome() << Logs();
+  std::printf("[fault] link cut 2 s at step %u: %u steps during the cut, %s; outcome %s\n", at_cut, steps_in_cut,
+              stood ? "standing with the planner lost at its end" : "not standing at its end (lost reported)", Outcome().c_str());
   EXPECT_EQ(watcher_->world()->outcome(), "success") << Outcome() << Logs();
+}
+
+// A second plan writer on the domain, in another process: every real plan is answered by a
+// forged revision with its landing 15 cm off (it made the robot fall before the gate). The
+// controller binds its requests to the planner that answered them, refuses the forgeries,
+// counts them, and the robot crosses.
+TEST_F(TwoHostFaults, ForgedRevisionsFromAnotherWriterAreRefusedAndTheRobotCrosses) {
+  watcher_->StartForging();
+  StartMotion();
+  StartVision();
+  ASSERT_TRUE(WaitFor([&] { return watcher_->world() && watcher_->world()->outcome() != "running"; }, 80)) << Outcome() << Logs();
+  EXPECT_EQ(watcher_->world()->outcome(), "success") << Outcome() << Logs();
+  const auto st = watcher_->status();
+  ASSERT_TRUE(st != nullptr);
+  std::printf("[fault] %d forged revisions sent: %u refused as foreign, %u plans accepted; outcome %s\n", watcher_->forged(),
+              st->foreign_plans(), st->plans_accepted(), Outcome().c_str());
+  EXPECT_GT(watcher_->forged(), 5);
+  EXPECT_GE(st->foreign_plans(), static_cast<unsigned>(watcher_->forged()) / 2) << "forged plans were not refused as foreign";
+  EXPECT_NE(Slurp(dir_ + "/motion_host1.log").find("a second writer publishes plans"), std::string::npos) << Logs();
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "footfall/control/walking_controller.hpp"
 #include "footfall/msg_conversion/geometry.hpp"
 #include "footfall/runtime/component_registry.hpp"
+#include "footfall/runtime/diagnostics.hpp"
 
 namespace footfall::control {
 
@@ -93,6 +94,7 @@ class WalkingControllerComponent : public runtime::Component {
     const double status_rate = declare_parameter<double>("status_rate_hz", 50.0, {"ControllerStatus rate", 1.0, 500.0});
     max_state_gap_s_ = declare_parameter<double>("max_state_gap_s", 0.02, {"RobotState gap that counts as a dropout, s", 0.001, 1.0});
     controller_ = std::make_unique<WalkingController>(o);  // throws naming a bad option
+    diagnostics();  // on /diagnostics from the start
     status_every_ = std::max(1, static_cast<int>(std::lround(1.0 / (status_rate * o.preview.dt))));
 
     command_pub_ = create_publisher<footfall::msg::JointCommand>("/robot/command", QosProfile::BestEffort(1), 8);
@@ -134,6 +136,7 @@ class WalkingControllerComponent : public runtime::Component {
   void OnPlan(const footfall::msg::FootstepPlan& p, const WriterId& writer) {
     auto refuse = [&](const std::string& why) {
       plans_refused_.fetch_add(1, std::memory_order_relaxed);
+      diagnostics().Reject("plan", why);
       if (plan_log_.Allow(state_time_.load(std::memory_order_acquire)))
         logger()->warn("plan for request {} rev {} refused: {} ({} refused so far)", p.request_seq(), p.revision(), why,
                        plans_refused_.load());
@@ -163,6 +166,7 @@ class WalkingControllerComponent : public runtime::Component {
     }
     if (g.verdict == GateResult::kIgnore) {
       plans_ignored_.fetch_add(1, std::memory_order_relaxed);
+      diagnostics().Count("plans_ignored");
       logger()->debug("plan ignored: {}", g.why.reason);
       return;
     }
@@ -177,6 +181,7 @@ class WalkingControllerComponent : public runtime::Component {
         gate_->Commit(h, state_time_.load(std::memory_order_acquire));
       }
       ++plans_failed_;
+      diagnostics().Count("plans_failed");
       logger()->warn("plan for request {} not usable: {} ({})", p.request_seq(),
                      p.status() == 1 ? "no feasible plan" : "rejected", p.reason());
       return;
@@ -261,6 +266,7 @@ class WalkingControllerComponent : public runtime::Component {
       walk_command_ = mc::FromMsg(w.velocity());
       walk_command_set_ = true;
     } else {
+      diagnostics().Reject("walk_command", "velocity has NaN");
       logger()->warn("WalkCommand with NaN refused");
     }
   }
@@ -269,6 +275,7 @@ class WalkingControllerComponent : public runtime::Component {
   // answered with a hold of the last targets: the robot waits for an answer every period.
   void HoldOn(const footfall::msg::RobotState& s, const char* what) {
     ++states_refused_;
+    diagnostics().Reject("robot_state", what);
     if (states_refused_ == 1 || states_refused_ % 1000 == 0)
       logger()->warn("RobotState refused: {} ({} so far); holding", what, states_refused_);
     auto cmd = command_pub_->Borrow();
@@ -392,7 +399,11 @@ class WalkingControllerComponent : public runtime::Component {
     for (int i = 0; i < n_plans; ++i) {
       const PendingPlan& plan = plans[static_cast<std::size_t>(i)];
       const ChangeResult r = controller_->SetPlanFromRequest(plan.seq, plan.steps.data(), plan.n, t);
-      if (r.accepted) continue;
+      if (r.accepted) {
+        diagnostics().Count("plans_accepted");
+        continue;
+      }
+      diagnostics().Reject("plan", r.reason);
       if (apply_log_.Allow(t)) logger()->warn("plan {} rev {} refused: {}", plan.seq, plan.revision, r.reason);
       std::unique_lock<std::mutex> lock(reason_mutex_, std::try_to_lock);
       if (lock.owns_lock()) last_refusal_ = r.reason;
@@ -406,10 +417,12 @@ class WalkingControllerComponent : public runtime::Component {
     reported_lost_ = lost;
     if (lost) {
       planner_lost_count_.fetch_add(1, std::memory_order_relaxed);
+      diagnostics().SetError("planner lost: no plan accepted for planner_timeout_s; standing in double support");
       logger()->warn("planner lost at {:.2f} s: no plan accepted for {:.1f} s since request {}; {}", t,
                      controller_->options().planner_timeout_s, controller_->newest_request_seq(),
                      controller_->buffer().empty() ? "standing in double support" : "finishing the swinging step, then standing");
     } else {
+      diagnostics().ClearError();
       logger()->info("planner back at {:.2f} s: a plan was accepted, walking on", t);
     }
   }

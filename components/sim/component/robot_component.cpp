@@ -5,6 +5,7 @@
 
 #include "footfall/msg_conversion/geometry.hpp"
 #include "footfall/runtime/component_registry.hpp"
+#include "footfall/runtime/diagnostics.hpp"
 
 namespace footfall::sim {
 
@@ -58,6 +59,7 @@ RobotComponent::RobotComponent(const runtime::ComponentOptions& options) : Compo
   robot_ = std::make_unique<SimRobot>(scenario, sim);
   judge_ = std::make_unique<Judge>(scenario);
   event_times_.reserve(16);
+  diagnostics();  // on /diagnostics from the start
   world_every_ = std::max(1, static_cast<int>(std::lround(1.0 / (world_rate * kControlPeriod))));
 
   if (realtime_ == false && context().sim_clock() == nullptr)
@@ -91,18 +93,21 @@ void RobotComponent::OnCommand(const std::shared_ptr<const JointCommand>& cmd) {
     // Answers no state this robot published (another run's controller, a corrupt tick);
     // checked first so a huge tick cannot wrap the age test below into "recent".
     ++rejected_;
+    diagnostics().Reject("joint_command", "answers a tick not yet published");
     if (rejected_ == 1 || rejected_ % 1000 == 0)
       logger()->warn("JointCommand for future tick {} at tick {} refused ({} so far)", cmd->tick(), robot_->tick(), rejected_);
     return;
   }
   if (cmd->tick() + static_cast<std::uint64_t>(max_command_age_) < robot_->tick()) {
     ++stale_;
+    diagnostics().Reject("joint_command", "stale: answers an old tick");
     if (stale_ == 1 || stale_ % 1000 == 0)
       logger()->warn("stale JointCommand for tick {} at tick {} ({} so far): ignored", cmd->tick(), robot_->tick(), stale_);
     return;
   }
   if (cmd->mode() > 2) {
     ++rejected_;
+    diagnostics().Reject("joint_command", "mode is not 0, 1 or 2");
     logger()->warn("JointCommand mode {} is not 0, 1 or 2: refused", cmd->mode());
     return;
   }
@@ -115,6 +120,7 @@ void RobotComponent::OnCommand(const std::shared_ptr<const JointCommand>& cmd) {
   }
   if (!robot_->SetCommand(t)) {
     ++rejected_;
+    diagnostics().Reject("joint_command", "non-finite");
     if (rejected_ == 1 || rejected_ % 1000 == 0)
       logger()->warn("non-finite JointCommand refused ({} so far); the previous command stays", rejected_);
     return;
@@ -124,6 +130,7 @@ void RobotComponent::OnCommand(const std::shared_ptr<const JointCommand>& cmd) {
 
 void RobotComponent::OnStatus(const std::shared_ptr<const ControllerStatus>& s) {
   if (!std::isfinite(s->phase_elapsed_s()) || !std::isfinite(s->phase_duration_s()) || s->phase() > 1) {
+    diagnostics().Reject("controller_status", "NaN or unknown phase");
     if (++bad_status_ % 50 == 1) logger()->warn("ControllerStatus with a NaN or unknown phase refused ({} so far)", bad_status_);
     return;
   }
@@ -131,6 +138,7 @@ void RobotComponent::OnStatus(const std::shared_ptr<const ControllerStatus>& s) 
   // held (another run's controller, a replay) must not move them.
   const double stamp = mc::FromTimeMsg(s->header().stamp());
   if (!std::isfinite(stamp) || stamp > robot_->time() + 0.05 || (has_status_ && stamp < status_stamp_)) {
+    diagnostics().Reject("controller_status", "stamp in the future or older than the last");
     if (++bad_status_ % 50 == 1)
       logger()->warn("ControllerStatus stamped {:.3f} s at robot time {:.3f} s refused (future, or older than the last; {} so far)",
                      stamp, robot_->time(), bad_status_);
