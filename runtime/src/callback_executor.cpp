@@ -23,6 +23,22 @@ void Strand::Post(Task task) {
   if (schedule) executor_->Schedule(shared_from_this());
 }
 
+namespace {
+thread_local Strand* t_current_strand = nullptr;
+
+/// Marks the calling thread as running `strand`'s task while it lives.
+class CurrentStrandScope {
+ public:
+  explicit CurrentStrandScope(Strand* s) : prev_(t_current_strand) { t_current_strand = s; }
+  ~CurrentStrandScope() { t_current_strand = prev_; }
+
+ private:
+  Strand* prev_;
+};
+}  // namespace
+
+Strand* Strand::Current() { return t_current_strand; }
+
 bool Strand::RunSome(int budget) {
   for (int i = 0; i < budget; ++i) {
     Task task;
@@ -35,6 +51,7 @@ bool Strand::RunSome(int budget) {
       task = std::move(tasks_.front());
       tasks_.pop_front();
     }
+    CurrentStrandScope current(this);
     try {
       task();
     } catch (const std::exception& e) {

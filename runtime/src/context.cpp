@@ -41,7 +41,7 @@ void Context::FollowClockTopic() {
         sim_->Advance(Time{static_cast<std::int64_t>(c->clock().sec()) * kNsPerSecond +
                            c->clock().nanosec()});
       },
-      Delivery::kInline, 1, clock_strand_);
+      Delivery::kInlineAnyThread, 1, clock_strand_);  // Advance is thread-safe: no executor hop
   topic.Add(core, qos.durability);
   topic.EnsureReader(qos);
   clock_subscription_ =

@@ -401,3 +401,55 @@ TEST(Processes, TopicEchoPrintsALatchedSamplePublishedBeforeItStarted) {
   EXPECT_EQ(echo.exit_code(), 0) << echo.Output() << "\ntalker:\n" << talker.Output();
   EXPECT_NE(echo.Output().find("request_seq: 9"), std::string::npos) << echo.Output();
 }
+
+namespace {
+
+/// An inline subscriber on /test/plans that checks where its callback runs, while its
+/// strand is kept busy with tasks of its own.
+class StrandProbe : public fr::Component {
+ public:
+  explicit StrandProbe(const fr::ComponentOptions& o) : Component(o) {
+    sub = create_subscription<FootstepPlan>(
+        "/test/plans", fr::QosProfile::Reliable(100),
+        [this](const std::shared_ptr<const FootstepPlan>&) {
+          if (fr::Strand::Current() != strand_.get()) off_strand++;
+          if (busy.load()) overlaps++;
+          calls++;
+        },
+        {fr::Delivery::kInline});
+  }
+  /// Keeps a chain of 1 ms strand tasks going until `stop`.
+  void KeepBusy() {
+    Post([this] {
+      busy = true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      busy = false;
+      if (!stop.load()) KeepBusy();
+    });
+  }
+  std::atomic<bool> busy{false}, stop{false};
+  std::atomic<int> calls{0}, off_strand{0}, overlaps{0};
+  std::shared_ptr<fr::Subscription<FootstepPlan>> sub;
+};
+
+}  // namespace
+
+TEST(Processes, InlineSubscriptionFedFromAnotherProcessRunsOnItsStrand) {
+  const std::string dir = ft::TempDir("inline_dds");
+  ft::WriteFile(dir + "/talker.yaml", TalkerConfig(54, 20, 0.01, 1, "shm, udpv4"));
+  fr::ContextOptions o;
+  o.dds.domain_id = 54;
+  fr::Context ctx(o);
+  fr::ComponentOptions co;
+  co.context = &ctx;
+  co.name = "probe";
+  StrandProbe probe(co);
+  ctx.Start();
+  probe.KeepBusy();
+  ft::ChildProcess talker({kFootfall, "run", dir + "/talker.yaml", "--duration", "30"}, dir + "/talker.log");
+  ASSERT_TRUE(WaitFor([&] { return probe.calls.load() >= 20; }, 30)) << talker.Output();
+  probe.stop = true;
+  EXPECT_EQ(probe.off_strand.load(), 0) << "callbacks ran off the component's strand (a DDS listener thread)";
+  EXPECT_EQ(probe.overlaps.load(), 0) << "callbacks overlapped a task of the component's own strand";
+  ctx.Stop();
+}

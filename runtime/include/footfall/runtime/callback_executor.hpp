@@ -32,6 +32,8 @@ class Strand : public std::enable_shared_from_this<Strand> {
   void Post(Task task);
   /// Tasks that threw (the exception is logged with the strand's name).
   std::uint64_t failures() const { return failures_.load(); }
+  /// The strand whose task is running on the calling thread; null outside strand tasks.
+  static Strand* Current();
 
  private:
   friend class CallbackExecutor;

@@ -9,7 +9,11 @@
 // Delivery in the process is either queued (the callback runs on the subscribing
 // component's strand; a keep-last queue of QoS depth, overflow counted) or inline (the
 // callback runs in the publisher's thread before Publish() returns: the control loop's
-// path, for short non-blocking callbacks only).
+// path, for short non-blocking callbacks only). Samples from another process arrive on a
+// Fast DDS listener thread; for an inline subscription they are posted to the component's
+// strand like queued ones, so an inline callback never runs beside the component's own
+// strand work (a robot's OnCommand beside its physics step) when its topic comes from
+// another process. Only kInlineAnyThread runs them on the listener thread.
 //
 // A subscription may take the sample's MessageInfo too (writer GUID, source and reception
 // timestamps; message_info.hpp). The in-process path builds it on the stack, so inline
@@ -46,7 +50,13 @@
 
 namespace footfall::runtime {
 
-enum class Delivery { kQueued, kInline };
+enum class Delivery {
+  kQueued,  ///< on the component's strand, through a keep-last queue of QoS depth
+  kInline,  ///< in-process: in the publisher's thread; from DDS: on the strand, queued
+  /// In whatever thread delivers, DDS listener threads included: for thread-safe
+  /// callbacks that must not wait for an executor (the /clock follower).
+  kInlineAnyThread,
+};
 
 struct SubscriptionOptions {
   Delivery delivery = Delivery::kQueued;
@@ -106,11 +116,11 @@ class SubscriptionCore : public std::enable_shared_from_this<SubscriptionCore<T>
     if (!gate_.open()) return;
     received_.fetch_add(1, std::memory_order_relaxed);
     if (!delivered_any_.load(std::memory_order_relaxed)) delivered_any_.store(true, std::memory_order_relaxed);
-    if (delivery_ == Delivery::kInline) {
+    if (delivery_ == Delivery::kInlineAnyThread || (delivery_ == Delivery::kInline && !info.from_dds)) {
       Invoke(msg, info);
       return;
     }
-    bool schedule = false;
+    bool schedule = false;  // queued, or inline fed from DDS: to the strand
     {
       std::lock_guard<std::mutex> lock(mutex_);
       schedule = Enqueue(msg, info);
@@ -123,7 +133,7 @@ class SubscriptionCore : public std::enable_shared_from_this<SubscriptionCore<T>
   /// (for queued delivery; inline callbacks from two threads may interleave).
   void DeliverLatched(const std::shared_ptr<const T>& msg, const MessageInfo& info) {
     if (!gate_.open()) return;
-    if (delivery_ == Delivery::kInline) {
+    if (delivery_ != Delivery::kQueued) {
       if (delivered_any_.exchange(true)) return;
       received_.fetch_add(1, std::memory_order_relaxed);
       Invoke(msg, info);
