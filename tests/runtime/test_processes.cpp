@@ -171,10 +171,10 @@ TEST(Processes, RunTakesLaunchArgumentsAndPrintsEffectiveParameters) {
   EXPECT_NE(out.find("footfall run: launch arguments: count:=5 (command line), out:=" + out_file + " (command line)"),
             std::string::npos)
       << out;
-  EXPECT_NE(out.find("  count = 5  [arg: " + dir + "/graph.yaml:11:42 ($(var count) = 5 from the command line)"),
+  EXPECT_NE(out.find("  count = 5  [arg: " + dir + "/graph.yaml:11:40 ($(var count) = 5 from the command line)"),
             std::string::npos)
       << out;
-  EXPECT_NE(out.find("  period_s = 0.001  [config: " + dir + "/graph.yaml:11:84"), std::string::npos) << out;
+  EXPECT_NE(out.find("  period_s = 0.001  [config: " + dir + "/graph.yaml:11:79: launch[3].node_container.composable_node[0].param[1].value]"), std::string::npos) << out;
   EXPECT_NE(out.find("  topic = /test/plans  [default of the component]"), std::string::npos) << out;
   const std::string json = ft::ReadFile(dir + "/params.json");
   EXPECT_NE(json.find("\"name\": \"talker\""), std::string::npos) << json;
