@@ -8,6 +8,7 @@
 
 #include "component_harness.hpp"
 #include "footfall/msg_conversion/geometry.hpp"
+#include "footfall/terrain/box_rasterizer.hpp"
 #include "map_conversion.hpp"
 
 namespace footfall::components_test {
@@ -48,6 +49,46 @@ footfall::msg::TerrainMap FloorMap(double stamp) {
   return msg;
 }
 
+// Stepping stones in the levelled base frame (tops at z = 0, the floor between them
+// forbidden), rasterized by the ground-truth rasterizer: the stance platform under the
+// request's right foot, the landing stone for the left foot (its back edge at
+// 0.15 + landing_shift m), a stone for the right foot after it and a far platform.
+// `split_at_x` > 0 cuts the landing stone in two regions of the same height there (the
+// mapper's split of one stone).
+footfall::msg::TerrainMap StonesMap(double stamp, double landing_shift = 0.0, double split_at_x = 0.0) {
+  auto box = [](const char* name, double x0, double x1, double y0, double y1) {
+    terrain::TerrainBox b;
+    b.name = name;
+    b.size = Eigen::Vector3d(x1 - x0, y1 - y0, 0.1);
+    b.center = Eigen::Vector3d(0.5 * (x0 + x1), 0.5 * (y0 + y1), -0.05);
+    return b;
+  };
+  std::vector<terrain::TerrainBox> boxes = {box("stance", -0.4, 0.13, -0.35, 0.35)};
+  const double x0 = 0.15 + landing_shift, x1 = 0.55 + landing_shift;
+  if (split_at_x > 0.0) {
+    boxes.push_back(box("landing_back", x0, split_at_x, 0.0, 0.3));
+    boxes.push_back(box("landing_front", split_at_x, x1, 0.0, 0.3));
+  } else {
+    boxes.push_back(box("landing", x0, x1, 0.0, 0.3));
+  }
+  boxes.push_back(box("right", 0.45, 0.8, -0.35, -0.05));
+  boxes.push_back(box("far", 0.9, 2.0, -0.6, 0.6));
+  terrain::BoxRasterizerOptions o;
+  o.resolution = 0.01;
+  o.stamp_s = stamp;
+  o.floor_steppable = false;
+  o.floor_z = -0.1;
+  mapping::TerrainMap map;
+  map.geometry = terrain::RasterizeBoxes(boxes, o);
+  map.status = mapping::MapStatus::kOk;
+  map.frame_seq = 1;
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translation() = Eigen::Vector3d(0, 0, 0.8);
+  footfall::msg::TerrainMap msg;
+  mapping::MapToMsg(map, base, &msg);
+  return msg;
+}
+
 footfall::msg::FootstepRequest Request(double stamp, std::uint32_t seq) {
   footfall::msg::FootstepRequest r;
   r.header().stamp(mc::ToTimeMsg(stamp));
@@ -65,7 +106,7 @@ footfall::msg::FootstepRequest Request(double stamp, std::uint32_t seq) {
   r.swing_target(s);
   r.swing_target().side(0);
   r.command(mc::ToVector3Msg({0.3, 0.0, 0.0}));
-  r.time_to_touchdown_s(0.2);
+  r.time_to_touchdown_s(0.45);  // requested early in the swing, as the controller does
   r.max_steps(0);
   return r;
 }
@@ -198,6 +239,92 @@ TEST_F(FootstepPlannerComponentTest, MapInvalidatingTheActivePlanPushesARevision
   EXPECT_EQ(rev.request_seq(), 11u);
   EXPECT_EQ(rev.revision(), 1u);
   for (const auto& s : rev.steps()) EXPECT_LT(s.pose().position().x(), 0.12 + 0.01) << "a revised step over the hole";
+}
+
+// The FootstepPlan's stance: the stance foot the steps are relative to, in its own frame:
+// the identity pose, with the request's side (never the zero quaternion of a default message).
+TEST_F(FootstepPlannerComponentTest, PlanStanceIsTheStanceSoleInItsOwnFrame) {
+  SendMap(FloorMap(1.0));
+  const auto* p = Ask(Request(1.0, 12));
+  ASSERT_NE(p, nullptr);
+  ASSERT_EQ(p->status(), kOk) << p->reason();
+  EXPECT_EQ(p->stance().side(), 1) << "the request's stance foot is the right one";
+  EXPECT_TRUE(mc::IsValid(p->stance().pose()));
+  const Eigen::Isometry3d T = mc::FromMsg(p->stance().pose());
+  EXPECT_TRUE(T.isApprox(Eigen::Isometry3d::Identity(), 1e-12)) << T.matrix();
+  EXPECT_EQ(p->stance().region_id(), -1);
+  // A refusal names the stance side too.
+  auto left = Request(1.0, 13);
+  left.stance().side(0);
+  left.header().frame_id("world");
+  const auto* r = Ask(left);
+  ASSERT_NE(r, nullptr);
+  EXPECT_EQ(r->status(), kRejected);
+  EXPECT_EQ(r->stance().side(), 0);
+  EXPECT_EQ(r->stance().pose().orientation().w(), 1.0);
+}
+
+// VIO poses are accepted only in the vio component's frame ("vio_odom"); others are
+// refused, counted, and warned about once per 100.
+TEST_F(FootstepPlannerComponentTest, VioPoseInAnotherFrameIsRefusedCountedAndRateLimited) {
+  SendMap(FloorMap(1.0));
+  Eigen::Isometry3d pelvis = Eigen::Isometry3d::Identity();
+  pelvis.translation() = Eigen::Vector3d(0, 0, 0.8);
+  for (int i = 0; i < 150; ++i) {
+    geometry_msgs::msg::PoseStamped p;
+    p.header().stamp(mc::ToTimeMsg(2.0 + 0.005 * i));
+    p.header().frame_id("map");
+    p.pose(mc::ToPoseMsg(pelvis));
+    g_.Publish(*vio_pub_, p);
+    g_.Spin();  // one at a time: the subscription's queue keeps the newest 10
+  }
+  int warnings = 0;
+  for (const std::string& l : log_->Lines())
+    if (l.find("VIO pose in frame 'map' refused ('vio_odom' expected") != std::string::npos) ++warnings;
+  EXPECT_EQ(warnings, 2) << log_->All();  // the 1st and the 101st
+  EXPECT_TRUE(log_->Contains("101 so far")) << log_->All();
+  // None of them was used: a request at their stamps finds no pose.
+  ExpectRejected(Request(2.3, 14), "no VIO pose");
+}
+
+// The replan policy in the loop: a map on which the landing is invalid for one frame (its
+// stone cut in two regions of the same height, as the mapper sometimes does) brings no
+// revision; a map on which the landing stone has moved away from under the heel does, on
+// that very map.
+TEST_F(FootstepPlannerComponentTest, OneFrameInvalidMapIsAbsorbedAMovedStoneIsRevised) {
+  SendMap(StonesMap(1.0));
+  const auto* p = Ask(Request(1.0, 15));
+  ASSERT_NE(p, nullptr);
+  ASSERT_EQ(p->status(), kOk) << p->reason();
+  ASSERT_GE(p->steps().size(), 2u);
+  // The landing step in the map frame (the stance sole is at (0, -0.1, 0), yaw 0).
+  const double landing_x = p->steps()[0].pose().position().x();
+  const double landing_y = p->steps()[0].pose().position().y() - 0.1;
+  ASSERT_GT(landing_x, 0.25) << "on the landing stone";
+  ASSERT_GT(landing_y, 0.0);
+  plans_->clear();
+  g_.AdvanceTo(1.0 + 1.0 / 30);
+  SendMap(StonesMap(1.0 + 1.0 / 30, 0.0, landing_x));  // cut right under the sole
+  g_.AdvanceTo(1.0 + 2.0 / 30);
+  SendMap(StonesMap(1.0 + 2.0 / 30));
+  EXPECT_TRUE(plans_->empty()) << "a revision for a one-frame split of the landing stone\n" << log_->All();
+  // Pulled forward until the heel hangs 4 cm over the gap.
+  const double shift = landing_x - 0.11 + 0.04 - 0.15;
+  g_.AdvanceTo(1.0 + 3.0 / 30);
+  SendMap(StonesMap(1.0 + 3.0 / 30, shift));
+  ASSERT_EQ(plans_->size(), 1u) << "no revision for a landing stone pulled from under the heel\n" << log_->All();
+  const auto& rev = plans_->back();
+  EXPECT_TRUE(rev.unsolicited());
+  EXPECT_EQ(rev.request_seq(), 15u);
+  EXPECT_EQ(rev.revision(), 1u);
+  EXPECT_TRUE(log_->Contains("landing clearly invalid")) << log_->All();
+  if (rev.status() == kOk) {
+    // The new landing's sole is on a stone of the new map: the moved one (heel inside its
+    // new back edge) or, when that is out of reach, back on the stance platform; never over
+    // the gap (the stance sole is at x = 0 of the map, so relative x is the map's x).
+    const double x = rev.steps()[0].pose().position().x();
+    EXPECT_TRUE(x - 0.11 >= 0.15 + shift || x + 0.11 <= 0.13) << "landing at x " << x << "\n" << log_->All();
+  }
 }
 
 TEST_F(FootstepPlannerComponentTest, RequestBeforeAnyMapIsRejected) {

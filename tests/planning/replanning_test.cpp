@@ -10,6 +10,7 @@
 namespace footfall::planning {
 namespace {
 
+using terrain::TerrainBox;
 using testing::TestScene;
 
 PlannerOptions TestOptions() {
@@ -173,6 +174,101 @@ TEST(Replanning, HalfACellOfEdgeJitterDoesNotInvalidateAPlan) {
   const PlanCheck c = planner.CheckPlan(s.stance, &step, 1, moved.map);
   EXPECT_FALSE(c.valid);
   EXPECT_EQ(c.why, Validity::kNearEdge);
+}
+
+// AssessPlan: what the ReplanPolicy reads, per step. The overhang tells a stone pulled away
+// (the sole hangs over nothing) from the mapper cutting one stone in two (CheckPlan's
+// "across two regions", but every cell under the sole still carries it).
+TEST(Replanning, AssessPlanOnAnUnchangedMapIsAllValidCarriedAndScoredAsPlanned) {
+  FootstepPlanner planner(TestOptions());
+  const TestScene s = testing::MakeSteppingStones(2);
+  PlanResult plan;
+  ASSERT_EQ(planner.Plan(RequestFor(s), s.map, &plan), PlanStatus::kOk) << plan.Reason();
+  PlanAssessment a;
+  planner.AssessPlan(s.stance, plan.steps.data(), plan.num_steps, s.map, &a);
+  ASSERT_EQ(a.n, plan.num_steps);
+  EXPECT_EQ(a.first_invalid, -1);
+  for (int i = 0; i < a.n; ++i) {
+    EXPECT_TRUE(a.steps[i].valid()) << "step " << i << ": " << ToString(a.steps[i].why);
+    EXPECT_EQ(a.steps[i].overhang_m, 0.0) << "step " << i;
+    EXPECT_NEAR(a.steps[i].safety, plan.steps[i].safety, 1e-9) << "step " << i;
+  }
+}
+
+TEST(Replanning, AssessPlanMeasuresTheOverhangOfAMovedOrRemovedStone) {
+  FootstepPlanner planner(TestOptions());
+  int tested = 0;
+  for (std::uint64_t seed = 1; seed <= 20 && tested < 6; ++seed) {
+    const TestScene s = testing::MakeSteppingStones(seed);
+    PlanResult plan;
+    if (planner.Plan(RequestFor(s), s.map, &plan) != PlanStatus::kOk) continue;
+    const int stone = plan.steps[0].region;
+    const TerrainBox& b = s.boxes[static_cast<std::size_t>(stone)];
+    // Pulled along the sole's heel-to-toe axis by 8 cm, away from the robot (the paper's rope).
+    const TestScene moved = Moved(s, stone, 0.08 * std::cos(b.yaw), 0.08 * std::sin(b.yaw));
+    PlanAssessment a;
+    planner.AssessPlan(s.stance, plan.steps.data(), plan.num_steps, moved.map, &a);
+    if (a.steps[0].valid()) continue;  // the sole still fits on the moved stone
+    ++tested;
+    EXPECT_EQ(a.first_invalid, 0) << "seed " << seed;
+    // The sole's heel hangs over the gap: by the move less the clearance it had, in 5 mm steps.
+    const double clearance = testing::SoleClearanceInBox(plan.steps[0], moved.boxes[static_cast<std::size_t>(stone)], 0.22, 0.12);
+    EXPECT_LT(clearance, 0.0) << "seed " << seed;
+    EXPECT_GE(a.steps[0].overhang_m, std::min(-clearance, 0.06) - 0.011) << "seed " << seed << " clearance " << clearance;
+    EXPECT_LE(a.steps[0].overhang_m, -clearance + 0.011) << "seed " << seed;
+    EXPECT_LT(a.steps[0].safety, plan.steps[0].safety) << "seed " << seed;
+    // The stone removed altogether: not even the sole centre is carried.
+    TestScene gone = s;
+    gone.boxes.erase(gone.boxes.begin() + stone);  // the floor is forbidden: nothing there
+    testing::Rasterize(&gone);
+    planner.AssessPlan(s.stance, plan.steps.data(), plan.num_steps, gone.map, &a);
+    EXPECT_FALSE(a.steps[0].valid());
+    EXPECT_EQ(a.steps[0].overhang_m, 0.06) << "seed " << seed;
+    EXPECT_EQ(a.steps[0].safety, 0.0);
+  }
+  EXPECT_GE(tested, 4);
+}
+
+TEST(Replanning, AStoneCutInTwoRegionsIsInvalidButCarried) {
+  // The landing stone as two touching boxes of the same height (the mapper's split of one
+  // stone): CheckPlan refuses the step (two regions, or the cut as an edge), the overhang is 0.
+  FootstepPlanner planner(TestOptions());
+  TestScene s;
+  s.boxes.push_back(testing::Box("stance", -0.1, -0.15, 0.1, 0.4, 0.3));
+  s.boxes.push_back(testing::Box("landing_back", 0.175, 0.15, 0.1, 0.15, 0.3));
+  s.boxes.push_back(testing::Box("landing_front", 0.325, 0.15, 0.1, 0.15, 0.3));
+  testing::Rasterize(&s);
+  s.stance.side = Side::kRight;
+  s.stance.y = -0.1;
+  s.stance.z = 0.1;
+  Footstep step;
+  step.side = Side::kLeft;
+  step.x = 0.25;
+  step.y = 0.15;
+  step.z = 0.1;
+  PlanAssessment a;
+  planner.AssessPlan(s.stance, &step, 1, s.map, &a);
+  EXPECT_FALSE(a.steps[0].valid());
+  EXPECT_EQ(a.steps[0].overhang_m, 0.0);
+  // The same step 3 cm lower than the stones: the surface does not carry it at its height.
+  Footstep low = step;
+  low.z = 0.07;
+  planner.AssessPlan(s.stance, &low, 1, s.map, &a);
+  EXPECT_EQ(a.steps[0].overhang_m, 0.06);
+}
+
+TEST(Replanning, ReplanFromAValidStepReplansIt) {
+  FootstepPlanner planner(TestOptions());
+  const TestScene s = testing::MakeSteppingStones(2);
+  PlanResult plan, again;
+  ASSERT_EQ(planner.Plan(RequestFor(s), s.map, &plan), PlanStatus::kOk);
+  ASSERT_GE(plan.num_steps, 3);
+  ASSERT_EQ(planner.Replan(RequestFor(s), plan.steps.data(), plan.num_steps, s.map, &again, 1), PlanStatus::kOk);
+  EXPECT_TRUE(again.revised);
+  EXPECT_EQ(again.first_invalid, 1);
+  EXPECT_EQ(again.kept_steps, 1);
+  EXPECT_EQ(again.steps[0].x, plan.steps[0].x);
+  EXPECT_TRUE(planner.CheckPlan(s.stance, again.steps.data(), again.num_steps, s.map).valid);
 }
 
 TEST(Replanning, NoWayOnIsAnExplicitFailure) {

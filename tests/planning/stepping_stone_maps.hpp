@@ -3,6 +3,7 @@
 // box rasterizer, with a stance foot placed on them.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -151,6 +152,21 @@ inline bool SoleInsideBox(const Footstep& step, const terrain::TerrainBox& b, do
     }
   }
   return true;
+}
+
+/// The least ground-truth clearance of `step`'s sole corners inside box `b`'s top face, m:
+/// negative when a corner hangs outside it, by that much.
+inline double SoleClearanceInBox(const Footstep& step, const terrain::TerrainBox& b, double length,
+                                 double width) {
+  const double c = std::cos(step.yaw), s = std::sin(step.yaw);
+  double least = 1e9;
+  for (double ix : {-0.5, 0.5}) {
+    for (double iy : {-0.5, 0.5}) {
+      const double px = ix * length, py = iy * width;
+      least = std::min(least, b.SignedDistanceXY(step.x + c * px - s * py, step.y + s * px + c * py));
+    }
+  }
+  return least;
 }
 
 }  // namespace footfall::planning::testing

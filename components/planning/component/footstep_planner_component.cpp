@@ -137,12 +137,24 @@ class FootstepPlannerComponent : public runtime::Component {
         });
   }
 
+  // What the policy did over the run, for logs and reports (revisions per reason and the
+  // ones it held back).
+  ~FootstepPlannerComponent() override {
+    logger()->info(
+        "{} revisions sent (landing clearly invalid {}, landing invalid on consecutive maps {}, score drop {}, later step {}); "
+        "held back: {} within min_revision_lead_s of touchdown, {} score drops without a safer landing, {} with no plan on their map; "
+        "{} VIO poses in a foreign frame",
+        revisions_, revisions_by_reason_[1], revisions_by_reason_[2], revisions_by_reason_[3], revisions_by_reason_[4],
+        held_by_lead_, score_drop_kept_, failed_replans_, foreign_frame_poses_);
+  }
+
  private:
   // What a revision needs besides the steps (which the policy holds, in the world frame).
   struct Active {
     std::uint32_t seq = 0, revision = 0;
     double command_vx = 0.0, command_vy = 0.0;  // world frame
     int max_steps = 0;                           // the request's, 0 = planner default
+    bool failure_sent = false;                   // a failed revision was sent for this plan
   };
 
   void OnMap(const footfall::msg::TerrainMap& m) {
@@ -212,6 +224,7 @@ class FootstepPlannerComponent : public runtime::Component {
     active_.command_vx = vw.x();
     active_.command_vy = vw.y();
     active_.max_steps = req.max_steps;
+    active_.failure_sent = false;
     if (result.status != PlanStatus::kOk) {
       policy_->Stop();
       return;
@@ -274,23 +287,30 @@ class FootstepPlannerComponent : public runtime::Component {
                       active_.seq, assessment_.steps[f].safety, w.steps[f].safety, replanned_.steps[0].safety);
       return;
     }
-    // The whole plan for the message: the kept steps, then the new ones.
-    revised_ = replanned_;
-    if (replanned_.status == PlanStatus::kOk) {
-      for (int i = 0; i < f; ++i) revised_.steps[i] = steps[i];
-      for (int i = 0; i < replanned_.num_steps; ++i) revised_.steps[f + i] = replanned_.steps[i];
-      revised_.num_steps = f + replanned_.num_steps;
-    }
-    ++revisions_;
-    ++revisions_by_reason_[static_cast<std::size_t>(d.reason)];
-    logger()->info("map at {:.3f} s: revision {} of plan {} from step {} ({}: step {} {}, overhang {:.3f} m, score {:.3f} of {:.3f}): {}",
-                   t, active_.revision + 1, active_.seq, f, ToString(d.reason), f, ToString(d.why), assessment_.steps[f].overhang_m,
-                   assessment_.steps[f].safety, w.steps[f].safety, ToString(replanned_.status));
-    Answer(active_.seq, ++active_.revision, true, w.stance.side, PoseOf(stance), revised_);
     if (replanned_.status != PlanStatus::kOk) {
-      policy_->Stop();
+      // No way on from this map (a stone still moving, a bad frame): the controller keeps
+      // walking the plan, so the policy keeps checking it and the next map tries again.
+      // The failure is sent once per plan, as a revision with its reason.
+      ++failed_replans_;
+      logger()->info("map at {:.3f} s: plan {} step {} {} ({}), no revision possible on this map: {}", t, active_.seq, f,
+                     ToString(d.reason), ToString(d.why), replanned_.Reason());
+      if (!active_.failure_sent) {
+        active_.failure_sent = true;
+        Answer(active_.seq, ++active_.revision, true, w.stance.side, PoseOf(stance), replanned_);
+      }
       return;
     }
+    // The whole plan for the message: the kept steps, then the new ones.
+    revised_ = replanned_;
+    for (int i = 0; i < f; ++i) revised_.steps[i] = steps[i];
+    for (int i = 0; i < replanned_.num_steps; ++i) revised_.steps[f + i] = replanned_.steps[i];
+    revised_.num_steps = f + replanned_.num_steps;
+    ++revisions_;
+    ++revisions_by_reason_[static_cast<std::size_t>(d.reason)];
+    logger()->info("map at {:.3f} s: revision {} of plan {} from step {} ({}: step {} {}, overhang {:.3f} m, score {:.3f} of {:.3f})",
+                   t, active_.revision + 1, active_.seq, f, ToString(d.reason), f, ToString(d.why), assessment_.steps[f].overhang_m,
+                   assessment_.steps[f].safety, w.steps[f].safety);
+    Answer(active_.seq, ++active_.revision, true, w.stance.side, PoseOf(stance), revised_);
     std::array<Footstep, kMaxPlanSteps> world{};
     for (int i = 0; i < f; ++i) world[i] = w.steps[i];  // unchanged, with their planned scores
     for (int i = f; i < revised_.num_steps; ++i) world[i] = ToWorld(revised_.steps[i]);
@@ -371,6 +391,7 @@ class FootstepPlannerComponent : public runtime::Component {
   std::string vio_frame_ = "vio_odom";
   std::uint64_t rejected_ = 0, revisions_ = 0, bad_poses_ = 0, foreign_frame_poses_ = 0;
   std::uint64_t held_by_lead_ = 0, score_drop_kept_ = 0;  // revisions the policy held back
+  std::uint64_t failed_replans_ = 0;                      // revisions due but not possible on their map
   std::array<std::uint64_t, 5> revisions_by_reason_{};    // by ReplanReason
   double newest_pose_ = -1e300;  // newest VIO stamp, s
   std::shared_ptr<const footfall::msg::FootstepRequest> pending_;  // waiting for the VIO
