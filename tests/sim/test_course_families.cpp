@@ -238,11 +238,13 @@ TEST(CourseFamilies, TouchingTilesDifferByOneToTwoCentimetres) {
       }
     }
     EXPECT_GE(touching_pairs, 2 * static_cast<int>(tiles.size()));  // each tile touches 2+
-    // The goal platform stands 5 cm past the farther column.
-    double far = 0;
-    for (const auto* t : tiles) far = std::max(far, t->center.x() + 0.5 * t->size.x());
+    // Both columns end 3 m past the start platform; the goal platform stands 5 cm further.
+    double far[2] = {0, 0};
+    for (const auto* t : tiles) far[t->center.y() < 0] = std::max(far[t->center.y() < 0], t->center.x() + 0.5 * t->size.x());
+    EXPECT_NEAR(far[0], 0.15 + 3.0, 1e-6);
+    EXPECT_NEAR(far[1], 0.15 + 3.0, 1e-6);
     const TerrainBoxSpec& goal = s.terrain.back();
-    EXPECT_NEAR(goal.center.x() - 0.5 * goal.size.x() - far, o.goal_gap_m, kTol);
+    EXPECT_NEAR(goal.center.x() - 0.5 * goal.size.x() - far[0], o.goal_gap_m, kTol);
   }
 }
 

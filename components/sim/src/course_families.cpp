@@ -333,6 +333,7 @@ Scenario GenerateTouching(const TouchingOptions& o, std::uint64_t seed) {
   CheckOrder(T, "min_length_m", o.min_length_m, "max_length_m", o.max_length_m);
   CheckOrder(T, "min_step_m", o.min_step_m, "max_step_m", o.max_step_m);
   CheckOrder(T, "min_top_m", o.min_top_m, "max_top_m", o.max_top_m);
+  CheckOrder(T, "1.5 min_length_m", 1.5 * o.min_length_m, "max_length_m", o.max_length_m);  // columns can end together
   if (o.max_step_m - o.min_step_m < kTopLattice - 1e-12 && std::fmod(o.min_step_m + 1e-9, kTopLattice) > 2e-9)
     throw std::invalid_argument("TouchingOptions.min_step_m..max_step_m must hold a multiple of 5 mm");
   std::mt19937_64 rng = Rng(seed, 3);
@@ -341,15 +342,27 @@ Scenario GenerateTouching(const TouchingOptions& o, std::uint64_t seed) {
   CourseBuilder course("touching", o.frame, seed, 0.15);
   const double start = course.start_front(), end = Round(course.field_end());
   for (int layout = 0;; ++layout) {
-    // Tiles of both columns, always extending the shorter column (staggered joints), each
-    // column until it reaches the field's end (the two ends differ by less than a tile).
+    // Tiles of both columns, always extending the shorter column (staggered joints), both
+    // ending exactly at the field's end, so the step onto the goal is like the others. A
+    // length is kept only if what remains of the column can still be tiled: nothing, one
+    // tile, or at least two minimum tiles (with max >= 1.5 min every length from 2 min up
+    // splits into allowed tiles).
+    auto tileable = [&](double r) {
+      return std::abs(r) < 1e-9 || (r >= o.min_length_m - 1e-9 && r <= o.max_length_m + 1e-9) || r >= 2 * o.min_length_m - 1e-9;
+    };
     std::vector<Tile> tiles;
     double reach[2] = {start, start};
     while (reach[0] < end - 1e-9 || reach[1] < end - 1e-9) {
       const int c = reach[0] <= reach[1] ? 0 : 1;
-      const double len = Round(Uniform(&rng, o.min_length_m, o.max_length_m));
+      const double left = end - reach[c];
+      double len = Round(Uniform(&rng, o.min_length_m, o.max_length_m));
+      for (int attempt = 0; attempt < 50 && !tileable(left - len); ++attempt)
+        len = Round(Uniform(&rng, o.min_length_m, o.max_length_m));
+      // The deterministic way out: the shortest length that leaves a tileable rest.
+      for (double l = o.min_length_m; !tileable(left - len) && l <= o.max_length_m + 1e-9; l += kMm) len = Round(l);
+      if (!tileable(left - len)) len = left;  // only when the options make the end untileable
       tiles.push_back({c, reach[c], reach[c] + len});
-      reach[c] += len;
+      reach[c] = Round(reach[c] + len);
     }
     // Heights: node 0 is the start platform (fixed), tiles in order; each tile's top on the
     // lattice within [min_top, max_top], differing from every touching tile placed before
@@ -400,7 +413,7 @@ Scenario GenerateTouching(const TouchingOptions& o, std::uint64_t seed) {
       course.terrain().push_back(Box((t.column == 0 ? "l" : "r") + std::to_string(++count[t.column]), 0.5 * (t.x0 + t.x1),
                                      side * 0.5 * o.column_width_m, top[i], t.x1 - t.x0, o.column_width_m));
     }
-    return course.Finish(CourseBuilder::GoalBox(std::max(reach[0], reach[1]) + o.goal_gap_m));
+    return course.Finish(CourseBuilder::GoalBox(end + o.goal_gap_m));
   }
 }
 

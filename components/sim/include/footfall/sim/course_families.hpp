@@ -114,7 +114,9 @@ struct RotatedLineOptions {
 /// edge to edge along x with staggered joints, and every pair of touching tiles (the start
 /// platform included) differs in top height by 1-2 cm: the mapper must keep near-equal
 /// neighbours apart. Tiles are at least 0.30 m long, so a 0.22 m sole fits on one with
-/// 6 cm to spare. The goal platform stands goal_gap_m apart.
+/// 6 cm to spare. Both columns end at the field's end (max_length >= 1.5 min_length lets
+/// every column length from 2 min_length up be tiled); the goal platform stands goal_gap_m
+/// apart.
 struct TouchingOptions {
   CourseFrameOptions frame;
   double min_length_m = 0.30, max_length_m = 0.45;  ///< tile size along x, m
