@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <map>
 #include <set>
 
@@ -381,6 +384,29 @@ TEST(CourseFamilies, MixedDrawsEveryFamilyFromItsOwnStream) {
   }
   EXPECT_EQ(drawn.size(), 6u);
   for (const auto& [family, n] : drawn) EXPECT_GE(n, 4) << family;
+}
+
+// The examples shipped in launch_configs/courses are exactly what the generator writes now
+// (regenerate them with `footfall scenario generate` when a family changes), and load.
+TEST(CourseFamilies, ShippedExamplesAreWhatTheGeneratorWrites) {
+  const std::filesystem::path dir = std::string(FOOTFALL_SOURCE_DIR) + "/launch_configs/courses";
+  int n = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
+    const std::string stem = entry.path().stem().string();  // course_<family>_<seed>
+    ASSERT_EQ(stem.rfind("course_", 0), 0u);
+    const auto cut = stem.rfind('_');
+    const std::string family = stem.substr(7, cut - 7);
+    const std::uint64_t seed = std::stoull(stem.substr(cut + 1));
+    std::ifstream in(entry.path());
+    std::stringstream text;
+    text << in.rdbuf();
+    EXPECT_EQ(text.str(), CourseFileText(family, seed));
+    EXPECT_EQ(LoadScenario(entry.path().string()).name, stem);
+    ++n;
+  }
+  EXPECT_GE(n, 6);
 }
 
 TEST(CourseFamilies, TheRobotStandsAtTheStartOfEveryFamily) {
