@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <map>
 #include <set>
 
@@ -238,11 +241,13 @@ TEST(CourseFamilies, TouchingTilesDifferByOneToTwoCentimetres) {
       }
     }
     EXPECT_GE(touching_pairs, 2 * static_cast<int>(tiles.size()));  // each tile touches 2+
-    // The goal platform stands 5 cm past the farther column.
-    double far = 0;
-    for (const auto* t : tiles) far = std::max(far, t->center.x() + 0.5 * t->size.x());
+    // Both columns end 3 m past the start platform; the goal platform stands 5 cm further.
+    double far[2] = {0, 0};
+    for (const auto* t : tiles) far[t->center.y() < 0] = std::max(far[t->center.y() < 0], t->center.x() + 0.5 * t->size.x());
+    EXPECT_NEAR(far[0], 0.15 + 3.0, 1e-6);
+    EXPECT_NEAR(far[1], 0.15 + 3.0, 1e-6);
     const TerrainBoxSpec& goal = s.terrain.back();
-    EXPECT_NEAR(goal.center.x() - 0.5 * goal.size.x() - far, o.goal_gap_m, kTol);
+    EXPECT_NEAR(goal.center.x() - 0.5 * goal.size.x() - far[0], o.goal_gap_m, kTol);
   }
 }
 
@@ -379,6 +384,29 @@ TEST(CourseFamilies, MixedDrawsEveryFamilyFromItsOwnStream) {
   }
   EXPECT_EQ(drawn.size(), 6u);
   for (const auto& [family, n] : drawn) EXPECT_GE(n, 4) << family;
+}
+
+// The examples shipped in launch_configs/courses are exactly what the generator writes now
+// (regenerate them with `footfall scenario generate` when a family changes), and load.
+TEST(CourseFamilies, ShippedExamplesAreWhatTheGeneratorWrites) {
+  const std::filesystem::path dir = std::string(FOOTFALL_SOURCE_DIR) + "/launch_configs/courses";
+  int n = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
+    const std::string stem = entry.path().stem().string();  // course_<family>_<seed>
+    ASSERT_EQ(stem.rfind("course_", 0), 0u);
+    const auto cut = stem.rfind('_');
+    const std::string family = stem.substr(7, cut - 7);
+    const std::uint64_t seed = std::stoull(stem.substr(cut + 1));
+    std::ifstream in(entry.path());
+    std::stringstream text;
+    text << in.rdbuf();
+    EXPECT_EQ(text.str(), CourseFileText(family, seed));
+    EXPECT_EQ(LoadScenario(entry.path().string()).name, stem);
+    ++n;
+  }
+  EXPECT_GE(n, 6);
 }
 
 TEST(CourseFamilies, TheRobotStandsAtTheStartOfEveryFamily) {
