@@ -49,16 +49,13 @@ for g in $ROWS; do
     server)
       row server stepping_stones "$OUT/server_stepping_stones" "$S/stepping_stones.yaml --trials $TRIALS --two-host --discovery server" ;;
     families)
-      if "$FOOTFALL" scenario generate --help > /dev/null 2>&1; then
-        for f in $("$FOOTFALL" scenario generate --list 2>/dev/null || echo mixed); do
-          n=10; [ "$f" = mixed ] && n=50
-          "$FOOTFALL" scenario generate --family "$f" --seed 1 --count "$n" --out "$OUT/courses_$f" > /dev/null
-          row families "$f (lock step)" "$OUT/families_$f" "$OUT/courses_$f --trials 1"
-          [ "$f" = mixed ] && row families "$f (free-running)" "$OUT/families_${f}_rt" "$OUT/courses_$f --trials 1 --realtime"
-        done
-      else
-        echo "== families: this build has no 'footfall scenario generate'; skipped"
-      fi ;;
+      # docs/scenarios.md documents each family and its ranges.
+      for f in staggered rotated_line touching sparse kinked_beam moving mixed; do
+        n=10; [ "$f" = mixed ] && n=50
+        "$FOOTFALL" scenario generate --family "$f" --seed 1 --count "$n" --out "$OUT/courses_$f" > /dev/null
+        row families "$f (lock step)" "$OUT/families_$f" "$OUT/courses_$f --trials 1"
+        [ "$f" = mixed ] && row families "$f (free-running)" "$OUT/families_${f}_rt" "$OUT/courses_$f --trials 1 --realtime"
+      done ;;
     *) echo "unknown row group '$g' (lockstep freerun twohost server families)" >&2; exit 2 ;;
   esac
 done

@@ -1,6 +1,6 @@
 // The motion host stays safe when the vision host or the link between them fails (issue 9):
 // the default graph split over two network namespaces joined by a veth pair, as on two
-// machines, free-running on the stepping stones. The vision host (camera, VIO, mapper,
+// machines, free-running (flat ground in CI; the stepping stones on request). The vision host (camera, VIO, mapper,
 // planner) and the motion host (robot, controller) are `footfall run --container` child
 // processes; this test process joins the motion host's namespace and watches
 // /controller/status and /sim/world there, as a tool on that host would.
@@ -14,6 +14,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <mutex>
@@ -120,9 +121,19 @@ class TwoHostFaults : public ::testing::Test {
                         "- dds: {domain_id: " + std::to_string(kDomain) + ", transports: [udpv4]"))
         << "default.yaml's dds line changed; update this test";
     ft::WriteFile(dir_ + "/graph.yaml", graph);
-    // The stepping stones with room in the time limit for a stop and a restart.
-    std::string course = Slurp(FOOTFALL_SOURCE_DIR "/launch_configs/scenarios/stepping_stones.yaml");
-    ASSERT_TRUE(Replace(&course, "time_limit_s: 40", "time_limit_s: 90")) << "stepping_stones.yaml's time limit changed";
+    // The course, with room in the time limit for a stop and a restart. Flat ground by
+    // default: free-running stepping stones still fall in about 1 of 20 runs whatever the
+    // fault (README results), and a CI test must not flake on that base rate; the fault
+    // behaviour asserted here is the same on any course. FOOTFALL_FAULT_COURSE=stepping_stones
+    // runs them on the stones (how the README's faults table was measured).
+    const char* env = std::getenv("FOOTFALL_FAULT_COURSE");
+    const std::string name = env && *env ? env : "flat";
+    std::string course = Slurp(FOOTFALL_SOURCE_DIR "/launch_configs/scenarios/" + name + ".yaml");
+    const auto at = course.find("time_limit_s: ");
+    ASSERT_NE(at, std::string::npos) << name << ".yaml has no time limit";
+    course.replace(at, course.find('\n', at) - at, "time_limit_s: 90");
+    // The scenario's forbidden_ground reaches the mapper as the graph's launch argument.
+    floor_policy_ = course.find("forbidden_ground: true") != std::string::npos ? "forbid_lowest" : "steppable";
     ft::WriteFile(dir_ + "/course.yaml", course);
     ASSERT_TRUE(net_->EnterB());
     fr::ContextOptions o;
@@ -146,7 +157,7 @@ class TwoHostFaults : public ::testing::Test {
   std::unique_ptr<ft::ChildProcess> Host(const std::string& ns, const std::string& container, int n) {
     return std::make_unique<ft::ChildProcess>(
         std::vector<std::string>{"ip", "netns", "exec", ns, kFootfall, "run", dir_ + "/graph.yaml", "--container", container,
-                                 "--duration", "150", "scenario:=" + dir_ + "/course.yaml"},
+                                 "--duration", "150", "scenario:=" + dir_ + "/course.yaml", "floor_policy:=" + floor_policy_},
         dir_ + "/" + container + std::to_string(n) + ".log");
   }
   void StartVision() { vision_ = Host(net_->a(), "vision_host", ++vision_starts_); }
@@ -187,7 +198,7 @@ class TwoHostFaults : public ::testing::Test {
   }
 
   std::unique_ptr<footfall::sim::NetnsPair> net_;
-  std::string dir_;
+  std::string dir_, floor_policy_;
   std::unique_ptr<fr::Context> ctx_;
   std::unique_ptr<Watcher> watcher_;
   std::unique_ptr<ft::ChildProcess> vision_, motion_;
