@@ -288,6 +288,17 @@ TEST(WalkingController, RequestsOncePerSingleSupportAndTakesStanceRelativePlans)
   EXPECT_FALSE(loop.controller.SetPlanFromRequest(99999, &s, 1, loop.t));
 }
 
+// Four 0.21 m steps relative to a left stance sole, right foot first: the answer to a
+// request made during the swing of step 1 of StraightWalk.
+void StepsFromLeftStance(Footstep (&steps)[4]) {
+  Side side = Side::kRight;
+  for (int i = 0; i < 4; ++i) {
+    steps[i].side = side;
+    steps[i].pose.position = Eigen::Vector3d(0.21 * (i + 1), side == Side::kRight ? -0.2 : 0.0, 0.0);
+    side = Other(side);
+  }
+}
+
 // An answer that arrives after a landing (an unasked revision during double support, or a
 // slow planner): the steps already walked are dropped, the rest apply.
 TEST(WalkingController, LateAnswerDropsTheStepsAlreadyLanded) {
@@ -312,12 +323,7 @@ TEST(WalkingController, LateAnswerDropsTheStepsAlreadyLanded) {
   ASSERT_LT(loop.controller.buffer().completed_steps(), 4);
   const int landed_since = loop.controller.buffer().completed_steps() - 1;
   Footstep steps[4];
-  Side side = Side::kRight;
-  for (int i = 0; i < 4; ++i) {
-    steps[i].side = side;
-    steps[i].pose.position = Eigen::Vector3d(0.21 * (i + 1), side == Side::kRight ? -0.2 : 0.0, 0.0);
-    side = Other(side);
-  }
+  StepsFromLeftStance(steps);
   steps[landed_since + 1].pose.position.y() += steps[landed_since + 1].side == Side::kLeft ? 0.05 : -0.05;  // not yet swinging
   const ChangeResult r = loop.controller.SetPlanFromRequest(req.seq, steps, 4, loop.t);
   ASSERT_TRUE(r) << r.reason;
@@ -347,12 +353,7 @@ TEST(WalkingController, LateAnswerWhoseLandedStepDisagreesIsRefused) {
   ASSERT_GE(loop.controller.buffer().completed_steps(), 2);
   const int buffered = loop.controller.buffer().size();
   Footstep steps[4];
-  Side side = Side::kRight;
-  for (int i = 0; i < 4; ++i) {
-    steps[i].side = side;
-    steps[i].pose.position = Eigen::Vector3d(0.21 * (i + 1), side == Side::kRight ? -0.2 : 0.0, 0.0);
-    side = Other(side);
-  }
+  StepsFromLeftStance(steps);
   steps[0].pose.position.x() += 0.15;
   const ChangeResult r = loop.controller.SetPlanFromRequest(req.seq, steps, 4, loop.t);
   EXPECT_FALSE(r);
