@@ -19,7 +19,7 @@ Time WallClock::Now() const { return ReadClock(CLOCK_MONOTONIC); }
 Time SystemTimeNow() { return ReadClock(CLOCK_REALTIME); }
 
 bool SimClock::Advance(Time t) {
-  std::vector<std::pair<int, Observer>> observers;
+  std::vector<std::shared_ptr<ObserverSlot>> observers;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (t.ns < now_ns_.load(std::memory_order_relaxed)) return false;
@@ -28,21 +28,33 @@ bool SimClock::Advance(Time t) {
   }
   advanced_.notify_all();
   // Outside the lock: an observer may post work or read Now(), never deadlock on us.
-  for (auto& [id, fn] : observers) fn(t);
+  for (const auto& o : observers) {
+    CallGate::Scope call(o->gate);
+    if (call) o->fn(t);
+  }
   return true;
 }
 
 int SimClock::AddObserver(Observer observer) {
   std::lock_guard<std::mutex> lock(mutex_);
-  observers_.emplace_back(next_id_, std::move(observer));
+  auto slot = std::make_shared<ObserverSlot>();
+  slot->id = next_id_;
+  slot->fn = std::move(observer);
+  observers_.push_back(std::move(slot));
   return next_id_++;
 }
 
 void SimClock::RemoveObserver(int id) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  observers_.erase(std::remove_if(observers_.begin(), observers_.end(),
-                                  [id](const auto& p) { return p.first == id; }),
-                   observers_.end());
+  std::shared_ptr<ObserverSlot> removed;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = std::find_if(observers_.begin(), observers_.end(), [id](const auto& o) { return o->id == id; });
+    if (it == observers_.end()) return;
+    removed = std::move(*it);
+    observers_.erase(it);
+  }
+  // Outside the lock: the running call may Advance or read Now() without deadlock.
+  removed->gate.Close();
 }
 
 bool SimClock::WaitUntil(Time t) {

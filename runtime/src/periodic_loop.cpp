@@ -45,10 +45,26 @@ PeriodicLoop::PeriodicLoop(std::string name, std::int64_t period_ns, TickFn tick
   if (clock_->type() == ClockType::kSimulated) sim_clock_ = static_cast<SimClock*>(clock_);
 }
 
-PeriodicLoop::~PeriodicLoop() { Stop(); }
+PeriodicLoop::~PeriodicLoop() {
+  Stop();
+  if (thread_.joinable()) {
+    if (thread_.get_id() == std::this_thread::get_id())
+      thread_.detach();  // destroyed from its own tick: the thread only returns from here
+    else
+      thread_.join();  // stopped from its own tick earlier: the thread has ended or is ending
+  }
+}
 
 void PeriodicLoop::Start() {
   if (running_.exchange(true)) return;
+  if (thread_.joinable()) {  // stopped from its own tick before
+    if (thread_.get_id() == std::this_thread::get_id()) {
+      running_ = false;  // the old thread is still in this tick: it cannot be restarted from here
+      logger_->error("Start() from inside its own tick after Stop(): ignored");
+      return;
+    }
+    thread_.join();
+  }
   stop_ = false;
   if (sim_clock_) {
     next_sim_deadline_ns_ = sim_clock_->Now().ns + period_ns_;
@@ -63,11 +79,13 @@ void PeriodicLoop::Stop() {
   if (!running_.exchange(false)) return;
   stop_ = true;
   if (sim_clock_) {
-    sim_clock_->RemoveObserver(sim_observer_);
+    sim_clock_->RemoveObserver(sim_observer_);  // waits for a tick in another thread
     sim_observer_ = -1;
     return;
   }
-  if (thread_.joinable()) thread_.join();
+  // From its own tick: the thread sees stop_ after this tick and ends; the destructor or
+  // the next Start() joins it.
+  if (thread_.joinable() && thread_.get_id() != std::this_thread::get_id()) thread_.join();
 }
 
 void PeriodicLoop::RunTick(std::uint64_t index, Time deadline, Time now) {

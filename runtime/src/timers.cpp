@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <atomic>
 
+#include "footfall/runtime/call_gate.hpp"
+
 namespace footfall::runtime {
 
 struct Timer::State {
@@ -12,6 +14,7 @@ struct Timer::State {
   std::shared_ptr<Strand> strand;
   std::function<void()> callback;
   std::atomic<bool> cancelled{false};
+  CallGate gate;  // Cancel closes it: no callback runs or starts after Cancel returns
   std::atomic<std::uint64_t> fired{0};
   bool armed = false;
 };
@@ -19,7 +22,9 @@ struct Timer::State {
 Timer::~Timer() { Cancel(); }
 
 void Timer::Cancel() {
-  if (state_ && !state_->cancelled.exchange(true)) service_->Remove(state_);
+  if (!state_) return;
+  if (!state_->cancelled.exchange(true)) service_->Remove(state_);
+  state_->gate.Close();  // waits for a callback running on another thread; at once from inside it
 }
 
 std::uint64_t Timer::fired() const { return state_->fired.load(); }
@@ -104,7 +109,10 @@ void TimerService::WallLoop() {
         s->fired.fetch_add(1);
         std::weak_ptr<Timer::State> weak = s;
         s->strand->Post([weak] {
-          if (auto st = weak.lock(); st && !st->cancelled) st->callback();
+          if (auto st = weak.lock()) {
+            CallGate::Scope call(st->gate);
+            if (call) st->callback();
+          }
         });
       }
       next = std::min(next, s->next_ns);
@@ -122,7 +130,10 @@ void TimerService::OnSimAdvance(Time now) {
       s->fired.fetch_add(1);
       std::weak_ptr<Timer::State> weak = s;
       s->strand->Post([weak] {
-        if (auto st = weak.lock(); st && !st->cancelled) st->callback();
+        if (auto st = weak.lock()) {
+          CallGate::Scope call(st->gate);
+          if (call) st->callback();
+        }
       });
     }
   }

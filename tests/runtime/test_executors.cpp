@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <future>
 #include <thread>
 
 #include "footfall/runtime/component.hpp"
@@ -121,4 +122,159 @@ TEST(LatencyHistogram, QuantilesFollowTheData) {
   EXPECT_DOUBLE_EQ(h.QuantileUs(0.5), 51.0);  // bin upper edge of 50 us
   EXPECT_DOUBLE_EQ(h.QuantileUs(0.99), 100.0);
   EXPECT_DOUBLE_EQ(h.MaxUs(), 100.0);
+}
+
+namespace {
+/// Runs `fn` on another thread; false if it has not returned within `seconds` (a
+/// deadlock: the thread is left behind and the test fails).
+bool ReturnsWithin(double seconds, std::function<void()> fn) {
+  auto done = std::make_shared<std::promise<void>>();
+  auto f = done->get_future();
+  std::thread([fn = std::move(fn), done] {
+    fn();
+    done->set_value();
+  }).detach();
+  return f.wait_for(std::chrono::duration<double>(seconds)) == std::future_status::ready;
+}
+constexpr auto kLongCall = std::chrono::seconds(2);  // far longer than any spin before giving up
+}  // namespace
+
+TEST(StopWaits, RemoveObserverWaitsForTheCallInAnotherThread) {
+  fr::SimClock clock;
+  std::atomic<bool> inside{false}, removed{false}, seen_after{false};
+  const int id = clock.AddObserver([&](fr::Time) {
+    inside = true;
+    std::this_thread::sleep_for(kLongCall);
+    if (removed.load()) seen_after = true;
+  });
+  std::thread source([&] { clock.Advance(fr::Time{1}); });
+  while (!inside.load()) std::this_thread::yield();
+  clock.RemoveObserver(id);
+  removed = true;
+  source.join();
+  EXPECT_FALSE(seen_after.load()) << "RemoveObserver returned while the observer ran";
+}
+
+TEST(StopWaits, RemoveObserverFromInsideTheObserverReturnsAndStopsIt) {
+  fr::SimClock clock;
+  int calls = 0, id = -1;
+  id = clock.AddObserver([&](fr::Time) {
+    ++calls;
+    clock.RemoveObserver(id);
+  });
+  ASSERT_TRUE(ReturnsWithin(30, [&] {
+    clock.Advance(fr::Time{1});
+    clock.Advance(fr::Time{2});
+  })) << "deadlock";
+  EXPECT_EQ(calls, 1);
+}
+
+TEST(StopWaits, SimulatedLoopStopWaitsForARunningTick) {
+  fr::SimClock clock;
+  std::atomic<bool> inside{false}, stopped{false}, seen_after{false};
+  fr::PeriodicLoop loop("l", 1'000'000,
+                        [&](const fr::TickInfo&) {
+                          inside = true;
+                          std::this_thread::sleep_for(kLongCall);
+                          if (stopped.load()) seen_after = true;
+                        },
+                        &clock);
+  loop.Start();
+  std::thread source([&] { clock.Advance(fr::Time{1'000'000}); });
+  while (!inside.load()) std::this_thread::yield();
+  loop.Stop();
+  stopped = true;
+  source.join();
+  EXPECT_FALSE(seen_after.load()) << "Stop returned while a tick ran";
+}
+
+TEST(StopWaits, SimulatedLoopStoppedFromItsOwnTickTicksNoMore) {
+  fr::SimClock clock;
+  int ticks = 0;
+  fr::PeriodicLoop* self = nullptr;
+  fr::PeriodicLoop loop("l", 1'000'000,
+                        [&](const fr::TickInfo&) {
+                          ++ticks;
+                          self->Stop();
+                        },
+                        &clock);
+  self = &loop;
+  loop.Start();
+  ASSERT_TRUE(ReturnsWithin(30, [&] { clock.Advance(fr::Time{5'000'000}); })) << "deadlock";
+  clock.Advance(fr::Time{9'000'000});
+  EXPECT_EQ(ticks, 1);
+  EXPECT_FALSE(loop.running());
+}
+
+TEST(StopWaits, WallLoopStoppedFromItsOwnTickEndsItsThread) {
+  fr::WallClock clock;
+  std::atomic<int> ticks{0};
+  fr::PeriodicLoop* self = nullptr;
+  auto loop = std::make_unique<fr::PeriodicLoop>("w", 1'000'000,
+                                                 [&](const fr::TickInfo&) {
+                                                   ++ticks;
+                                                   self->Stop();  // must not join its own thread
+                                                 },
+                                                 &clock);
+  self = loop.get();
+  loop->Start();
+  ASSERT_TRUE(ReturnsWithin(30, [&] {
+    while (loop->running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    loop.reset();  // joins the finished thread
+  })) << "deadlock";
+  EXPECT_EQ(ticks.load(), 1);
+}
+
+TEST(StopWaits, TimerCancelWaitsForARunningCallback) {
+  fr::ContextOptions o;
+  o.enable_dds = false;
+  o.clock = fr::ClockType::kSimulated;
+  o.executor_threads = 2;
+  fr::Context ctx(o);
+  fr::ComponentOptions co;
+  co.context = &ctx;
+  co.name = "c";
+  fr::Component c(co);
+  std::atomic<bool> inside{false}, cancelled{false}, seen_after{false};
+  auto timer = c.create_timer(0.001, [&] {
+    inside = true;
+    std::this_thread::sleep_for(kLongCall);
+    if (cancelled.load()) seen_after = true;
+  });
+  ctx.Start();
+  ctx.sim_clock()->Advance(fr::Time{1'000'000});
+  while (!inside.load()) std::this_thread::yield();
+  timer->Cancel();
+  cancelled = true;
+  timer.reset();
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ctx.Stop();
+  EXPECT_FALSE(seen_after.load()) << "Cancel returned while the callback ran";
+}
+
+TEST(StopWaits, TimerCancelledFromItsOwnCallbackFiresNoMore) {
+  fr::ContextOptions o;
+  o.enable_dds = false;
+  o.clock = fr::ClockType::kSimulated;
+  o.executor_threads = 0;
+  fr::Context ctx(o);
+  fr::ComponentOptions co;
+  co.context = &ctx;
+  co.name = "c";
+  fr::Component c(co);
+  int fired = 0;
+  std::unique_ptr<fr::Timer> timer;
+  timer = c.create_timer(0.001, [&] {
+    ++fired;
+    timer->Cancel();
+  });
+  ctx.Start();
+  ASSERT_TRUE(ReturnsWithin(30, [&] {
+    for (int ms = 1; ms <= 5; ++ms) {
+      ctx.sim_clock()->Advance(fr::Time{ms * 1'000'000LL});
+      ctx.executor().RunUntilIdle();
+    }
+  })) << "deadlock";
+  EXPECT_EQ(fired, 1);
+  ctx.Stop();
 }

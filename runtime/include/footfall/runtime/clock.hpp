@@ -5,9 +5,11 @@
 #include <atomic>
 #include <condition_variable>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <vector>
 
+#include "footfall/runtime/call_gate.hpp"
 #include "footfall/runtime/time.hpp"
 
 namespace footfall::runtime {
@@ -49,6 +51,8 @@ class SimClock final : public Clock {
 
   /// Called with the new time after every successful Advance(). Returns an id.
   int AddObserver(Observer observer);
+  /// When it returns, observer `id` is not running in another thread and is never called
+  /// again. From inside that observer it returns at once (the running call finishes).
   void RemoveObserver(int id);
 
   /// Blocks until Now() >= t or `Interrupt()` was called; false if interrupted.
@@ -60,7 +64,12 @@ class SimClock final : public Clock {
   std::mutex mutex_;
   std::condition_variable advanced_;
   bool interrupted_ = false;
-  std::vector<std::pair<int, Observer>> observers_;
+  struct ObserverSlot {
+    int id;
+    Observer fn;
+    CallGate gate;  // RemoveObserver closes it: exact, and safe from inside the call
+  };
+  std::vector<std::shared_ptr<ObserverSlot>> observers_;
   int next_id_ = 0;
 };
 

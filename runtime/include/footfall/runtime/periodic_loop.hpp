@@ -59,6 +59,9 @@ class PeriodicLoop {
   PeriodicLoop& operator=(const PeriodicLoop&) = delete;
 
   void Start();
+  /// When it returns no tick runs and none starts (on simulated time it waits for a tick
+  /// running in the clock source's thread; on wall time it joins the loop's thread).
+  /// From inside a tick it returns at once and the loop ends after that tick.
   void Stop();
   bool running() const { return running_.load(); }
   LoopStats Stats() const;

@@ -21,6 +21,8 @@ class TimerService;
 class Timer {
  public:
   ~Timer();
+  /// When it returns, the callback is not running on another thread and never starts
+  /// again. From inside the callback it returns at once (the running call finishes).
   void Cancel();
   std::int64_t period_ns() const { return period_ns_; }
   std::uint64_t fired() const;
