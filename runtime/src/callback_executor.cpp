@@ -10,11 +10,15 @@
 
 namespace footfall::runtime {
 
-void Strand::Post(Task task) {
+void Strand::Post(Task task) { Push(Entry{std::move(task), {}}); }
+
+void Strand::Post(std::weak_ptr<StrandRunnable> runnable) { Push(Entry{Task(), std::move(runnable)}); }
+
+void Strand::Push(Entry e) {
   bool schedule = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    tasks_.push_back(std::move(task));
+    tasks_.push_back(std::move(e));
     if (!scheduled_) {
       scheduled_ = true;
       schedule = true;
@@ -41,19 +45,22 @@ Strand* Strand::Current() { return t_current_strand; }
 
 bool Strand::RunSome(int budget) {
   for (int i = 0; i < budget; ++i) {
-    Task task;
+    Entry e;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (tasks_.empty()) {
         scheduled_ = false;
         return false;
       }
-      task = std::move(tasks_.front());
-      tasks_.pop_front();
+      e = tasks_.pop_front();
     }
     CurrentStrandScope current(this);
     try {
-      task();
+      if (e.task) {
+        e.task();
+      } else if (auto r = e.runnable.lock()) {
+        r->RunOnStrand();
+      }
     } catch (const std::exception& e) {
       failures_.fetch_add(1);
       GetLogger("executor")->error("callback of '{}' threw: {}", name_, e.what());
@@ -117,8 +124,7 @@ void CallbackExecutor::WorkerLoop() {
       std::unique_lock<std::mutex> lock(mutex_);
       ready_cv_.wait(lock, [&] { return stopping_ || !ready_.empty(); });
       if (stopping_) return;
-      strand = std::move(ready_.front());
-      ready_.pop_front();
+      strand = ready_.pop_front();
     }
     if (strand->RunSome(kBudget)) Schedule(std::move(strand));
   }
@@ -131,8 +137,7 @@ std::size_t CallbackExecutor::RunUntilIdle(std::size_t max_tasks) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (ready_.empty()) break;
-      strand = std::move(ready_.front());
-      ready_.pop_front();
+      strand = ready_.pop_front();
     }
     // One task per turn keeps the global order FIFO across strands.
     std::size_t before;

@@ -19,7 +19,7 @@ Time WallClock::Now() const { return ReadClock(CLOCK_MONOTONIC); }
 Time SystemTimeNow() { return ReadClock(CLOCK_REALTIME); }
 
 bool SimClock::Advance(Time t) {
-  std::vector<std::shared_ptr<ObserverSlot>> observers;
+  std::shared_ptr<const ObserverList> observers;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (t.ns < now_ns_.load(std::memory_order_relaxed)) return false;
@@ -28,7 +28,7 @@ bool SimClock::Advance(Time t) {
   }
   advanced_.notify_all();
   // Outside the lock: an observer may post work or read Now(), never deadlock on us.
-  for (const auto& o : observers) {
+  for (const auto& o : *observers) {
     CallGate::Scope call(o->gate);
     if (call) o->fn(t);
   }
@@ -40,7 +40,9 @@ int SimClock::AddObserver(Observer observer) {
   auto slot = std::make_shared<ObserverSlot>();
   slot->id = next_id_;
   slot->fn = std::move(observer);
-  observers_.push_back(std::move(slot));
+  auto next = std::make_shared<ObserverList>(*observers_);
+  next->push_back(std::move(slot));
+  observers_ = std::move(next);
   return next_id_++;
 }
 
@@ -48,10 +50,15 @@ void SimClock::RemoveObserver(int id) {
   std::shared_ptr<ObserverSlot> removed;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    auto it = std::find_if(observers_.begin(), observers_.end(), [id](const auto& o) { return o->id == id; });
-    if (it == observers_.end()) return;
-    removed = std::move(*it);
-    observers_.erase(it);
+    auto next = std::make_shared<ObserverList>();
+    for (const auto& o : *observers_) {
+      if (o->id == id)
+        removed = o;
+      else
+        next->push_back(o);
+    }
+    if (!removed) return;
+    observers_ = std::move(next);
   }
   // Outside the lock: the running call may Advance or read Now() without deadlock.
   removed->gate.Close();

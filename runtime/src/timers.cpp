@@ -7,7 +7,13 @@
 
 namespace footfall::runtime {
 
-struct Timer::State {
+struct Timer::State final : StrandRunnable {
+  // On the strand: the callback, unless cancelled (the gate is then closed).
+  void RunOnStrand() override {
+    CallGate::Scope call(gate);
+    if (call) callback();
+  }
+
   ClockType clock_type;
   std::int64_t period_ns;
   std::int64_t next_ns;  // next deadline on its clock; set at Start() for wall timers
@@ -107,13 +113,7 @@ void TimerService::WallLoop() {
         // A timer that fell behind skips the missed periods rather than bursting.
         while (s->next_ns <= now) s->next_ns += s->period_ns;
         s->fired.fetch_add(1);
-        std::weak_ptr<Timer::State> weak = s;
-        s->strand->Post([weak] {
-          if (auto st = weak.lock()) {
-            CallGate::Scope call(st->gate);
-            if (call) st->callback();
-          }
-        });
+        s->strand->Post(std::weak_ptr<StrandRunnable>(s));
       }
       next = std::min(next, s->next_ns);
     }
@@ -128,13 +128,9 @@ void TimerService::OnSimAdvance(Time now) {
     while (s->next_ns <= now.ns) {
       s->next_ns += s->period_ns;
       s->fired.fetch_add(1);
-      std::weak_ptr<Timer::State> weak = s;
-      s->strand->Post([weak] {
-        if (auto st = weak.lock()) {
-          CallGate::Scope call(st->gate);
-          if (call) st->callback();
-        }
-      });
+      // A reference, not a std::function: no allocation per fire (locks remain: the
+      // strand's and the executor's, each held for a push).
+      s->strand->Post(std::weak_ptr<StrandRunnable>(s));
     }
   }
 }

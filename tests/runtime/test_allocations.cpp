@@ -110,3 +110,61 @@ TEST(Allocations, InlineDeliveryWithMessageInfoAllocatesNothing) {
   EXPECT_EQ(ticks, 2u * 1100u);
   EXPECT_GT(stamp, 0);
 }
+
+TEST(Allocations, SimulatedTickWithObserversTimersAndLoopsAllocatesNothing) {
+  fr::ContextOptions o;
+  o.enable_dds = false;
+  o.clock = fr::ClockType::kSimulated;
+  o.executor_threads = 0;
+  fr::Context ctx(o);
+  fr::Component c(Named(&ctx, "c"));
+  int timer_a = 0, timer_b = 0, ticks = 0, observed = 0;
+  auto ta = c.create_timer(0.001, [&] { ++timer_a; });
+  auto tb = c.create_timer(0.004, [&] { ++timer_b; });
+  c.create_loop("control", 0.002, [&](const fr::TickInfo&) { ++ticks; });
+  const int id = ctx.sim_clock()->AddObserver([&](fr::Time) { ++observed; });
+  ctx.Start();
+  c.OnStart();
+  std::int64_t t = 0;
+  auto run = [&](int n) {
+    for (int i = 0; i < n; ++i) {
+      t += 1'000'000;  // 1 ms per Advance
+      ctx.sim_clock()->Advance(fr::Time{t});
+      ctx.executor().RunUntilIdle();
+    }
+  };
+  run(1000);  // warm-up: the queues grow to their working size
+  EXPECT_EQ(CountAllocations([&] { run(1000); }), 0);
+  EXPECT_EQ(timer_a, 2000);
+  EXPECT_EQ(timer_b, 500);
+  EXPECT_EQ(ticks, 1000);
+  EXPECT_EQ(observed, 2000);
+  ctx.sim_clock()->RemoveObserver(id);
+  c.OnStop();
+  ctx.Stop();
+}
+
+TEST(Allocations, QueuedInProcessDeliveryAllocatesNothingAfterWarmUp) {
+  fr::ContextOptions o;
+  o.enable_dds = false;
+  o.executor_threads = 0;
+  fr::Context ctx(o);
+  fr::Component c(Named(&ctx, "c"));
+  auto pub = c.create_publisher<RobotState>("/robot/state", fr::QosProfile::BestEffort(8).IntraProcessOnly(), 16);
+  std::uint64_t sum = 0;
+  auto sub = c.create_subscription<RobotState>("/robot/state", fr::QosProfile::BestEffort(8),
+                                               [&](const std::shared_ptr<const RobotState>& m) { sum += m->tick(); });
+  auto run = [&](int n) {
+    for (int i = 0; i < n; ++i) {
+      for (int k = 0; k < 3; ++k) {
+        auto m = pub->Borrow();
+        m->tick(1);
+        pub->Publish(std::move(m));
+      }
+      ctx.executor().RunUntilIdle();
+    }
+  };
+  run(100);
+  EXPECT_EQ(CountAllocations([&] { run(1000); }), 0);
+  EXPECT_EQ(sum, 3u * 1100u);
+}

@@ -69,7 +69,10 @@ class SimClock final : public Clock {
     Observer fn;
     CallGate gate;  // RemoveObserver closes it: exact, and safe from inside the call
   };
-  std::vector<std::shared_ptr<ObserverSlot>> observers_;
+  using ObserverList = std::vector<std::shared_ptr<ObserverSlot>>;
+  // Copy-on-write: Add/Remove build a new list, Advance takes the current one by
+  // reference count, so a tick allocates nothing.
+  std::shared_ptr<const ObserverList> observers_ = std::make_shared<const ObserverList>();
   int next_id_ = 0;
 };
 

@@ -94,7 +94,7 @@ class TopicEntryBase {
 /// component's Subscription handle; deactivated when the handle goes. Every call of the
 /// callback goes through a CallGate, so Deactivate() is exact (see there).
 template <class T>
-class SubscriptionCore : public std::enable_shared_from_this<SubscriptionCore<T>> {
+class SubscriptionCore : public std::enable_shared_from_this<SubscriptionCore<T>>, public StrandRunnable {
  public:
   using Callback = std::function<void(const std::shared_ptr<const T>&)>;
   using InfoCallback = std::function<void(const std::shared_ptr<const T>&, const MessageInfo&)>;
@@ -171,8 +171,7 @@ class SubscriptionCore : public std::enable_shared_from_this<SubscriptionCore<T>
           drain_scheduled_ = false;
           return;
         }
-        q = std::move(queue_.front());
-        queue_.pop_front();
+        q = queue_.pop_front();
       }
       Invoke(q.msg, q.info);
     }
@@ -195,12 +194,10 @@ class SubscriptionCore : public std::enable_shared_from_this<SubscriptionCore<T>
     return true;
   }
 
-  void ScheduleDrain() {
-    std::weak_ptr<SubscriptionCore> weak = this->shared_from_this();
-    strand_->Post([weak] {
-      if (auto self = weak.lock()) self->Drain();
-    });
-  }
+  // A reference to this core, not a std::function: queued delivery allocates nothing
+  // once the queues have reached their working size.
+  void ScheduleDrain() { strand_->Post(std::weak_ptr<StrandRunnable>(this->shared_from_this())); }
+  void RunOnStrand() override { Drain(); }
 
   void Invoke(const std::shared_ptr<const T>& msg, const MessageInfo& info) {
     CallGate::Scope scope(gate_);
@@ -235,7 +232,7 @@ class SubscriptionCore : public std::enable_shared_from_this<SubscriptionCore<T>
   std::size_t depth_;
   std::shared_ptr<Strand> strand_;
   std::mutex mutex_;
-  std::deque<Queued> queue_;
+  detail::RingQueue<Queued> queue_;
   bool drain_scheduled_ = false;
   CallGate gate_;
   std::atomic<bool> delivered_any_{false};  // set by the first delivery (latched or not)
