@@ -3,15 +3,24 @@
 #include <algorithm>
 #include <atomic>
 
+#include "footfall/runtime/call_gate.hpp"
+
 namespace footfall::runtime {
 
-struct Timer::State {
+struct Timer::State final : StrandRunnable {
+  // On the strand: the callback, unless cancelled (the gate is then closed).
+  void RunOnStrand() override {
+    CallGate::Scope call(gate);
+    if (call) callback();
+  }
+
   ClockType clock_type;
   std::int64_t period_ns;
   std::int64_t next_ns;  // next deadline on its clock; set at Start() for wall timers
   std::shared_ptr<Strand> strand;
   std::function<void()> callback;
   std::atomic<bool> cancelled{false};
+  CallGate gate;  // Cancel closes it: no callback runs or starts after Cancel returns
   std::atomic<std::uint64_t> fired{0};
   bool armed = false;
 };
@@ -19,7 +28,9 @@ struct Timer::State {
 Timer::~Timer() { Cancel(); }
 
 void Timer::Cancel() {
-  if (state_ && !state_->cancelled.exchange(true)) service_->Remove(state_);
+  if (!state_) return;
+  if (!state_->cancelled.exchange(true)) service_->Remove(state_);
+  state_->gate.Close();  // waits for a callback running on another thread; at once from inside it
 }
 
 std::uint64_t Timer::fired() const { return state_->fired.load(); }
@@ -102,10 +113,7 @@ void TimerService::WallLoop() {
         // A timer that fell behind skips the missed periods rather than bursting.
         while (s->next_ns <= now) s->next_ns += s->period_ns;
         s->fired.fetch_add(1);
-        std::weak_ptr<Timer::State> weak = s;
-        s->strand->Post([weak] {
-          if (auto st = weak.lock(); st && !st->cancelled) st->callback();
-        });
+        s->strand->Post(std::weak_ptr<StrandRunnable>(s));
       }
       next = std::min(next, s->next_ns);
     }
@@ -120,10 +128,9 @@ void TimerService::OnSimAdvance(Time now) {
     while (s->next_ns <= now.ns) {
       s->next_ns += s->period_ns;
       s->fired.fetch_add(1);
-      std::weak_ptr<Timer::State> weak = s;
-      s->strand->Post([weak] {
-        if (auto st = weak.lock(); st && !st->cancelled) st->callback();
-      });
+      // A reference, not a std::function: no allocation per fire (locks remain: the
+      // strand's and the executor's, each held for a push).
+      s->strand->Post(std::weak_ptr<StrandRunnable>(s));
     }
   }
 }
