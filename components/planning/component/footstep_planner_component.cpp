@@ -142,7 +142,7 @@ class FootstepPlannerComponent : public runtime::Component {
   ~FootstepPlannerComponent() override {
     logger()->info(
         "{} revisions sent (landing clearly invalid {}, landing invalid on consecutive maps {}, score drop {}, later step {}); "
-        "held back: {} within min_revision_lead_s of touchdown, {} score drops without a safer landing, {} with no plan on their map; "
+        "held back: {} maps with the landing due but within min_revision_lead_s of touchdown, {} score drops without a safer landing, {} with no plan on their map; "
         "{} VIO poses in a foreign frame",
         revisions_, revisions_by_reason_[1], revisions_by_reason_[2], revisions_by_reason_[3], revisions_by_reason_[4],
         held_by_lead_, score_drop_kept_, failed_replans_, foreign_frame_poses_);
