@@ -1,4 +1,4 @@
-# Course family 'kinked_beam', seed 1: footfall scenario generate --family kinked_beam --seed 1 --count 1
+# Course family 'kinked_beam', seed 1: footfall scenario generate --family kinked_beam --seed 1 --out DIR
 # kinked_beam: a 0.28-0.34 m beam with 1-2 sideways kinks of 4-8 cm (no turning).
 # Made by footfall::sim::GenerateCourse (components/sim/src/course_families.cpp; the families'
 # ranges and why they are walkable: docs/scenarios.md). The robot starts at the origin, left foot

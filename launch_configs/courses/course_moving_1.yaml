@@ -1,4 +1,4 @@
-# Course family 'moving', seed 1: footfall scenario generate --family moving --seed 1 --count 1
+# Course family 'moving', seed 1: footfall scenario generate --family moving --seed 1 --out DIR
 # moving: regular stones, 1-2 pulled 4-8 cm during the swing onto them.
 # Made by footfall::sim::GenerateCourse (components/sim/src/course_families.cpp; the families'
 # ranges and why they are walkable: docs/scenarios.md). The robot starts at the origin, left foot

@@ -1,4 +1,4 @@
-# Course family 'rotated_line', seed 1: footfall scenario generate --family rotated_line --seed 1 --count 1
+# Course family 'rotated_line', seed 1: footfall scenario generate --family rotated_line --seed 1 --out DIR
 # rotated_line: one line of large stones, both feet on one, yawed up to +-0.35 rad.
 # Made by footfall::sim::GenerateCourse (components/sim/src/course_families.cpp; the families'
 # ranges and why they are walkable: docs/scenarios.md). The robot starts at the origin, left foot

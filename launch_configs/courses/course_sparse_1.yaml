@@ -1,4 +1,4 @@
-# Course family 'sparse', seed 1: footfall scenario generate --family sparse --seed 1 --count 1
+# Course family 'sparse', seed 1: footfall scenario generate --family sparse --seed 1 --out DIR
 # sparse: small stones a few cm longer than the sole, 0.27-0.31 m apart.
 # Made by footfall::sim::GenerateCourse (components/sim/src/course_families.cpp; the families'
 # ranges and why they are walkable: docs/scenarios.md). The robot starts at the origin, left foot

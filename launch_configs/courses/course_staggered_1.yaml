@@ -1,4 +1,4 @@
-# Course family 'staggered', seed 1: footfall scenario generate --family staggered --seed 1 --count 1
+# Course family 'staggered', seed 1: footfall scenario generate --family staggered --seed 1 --out DIR
 # staggered: one stone per footstep, left and right, tops 0.08-0.16 m (+-4 cm).
 # Made by footfall::sim::GenerateCourse (components/sim/src/course_families.cpp; the families'
 # ranges and why they are walkable: docs/scenarios.md). The robot starts at the origin, left foot

@@ -1,4 +1,4 @@
-# Course family 'touching', seed 1: footfall scenario generate --family touching --seed 1 --count 1
+# Course family 'touching', seed 1: footfall scenario generate --family touching --seed 1 --out DIR
 # touching: two columns of touching tiles whose tops differ by 1-2 cm.
 # Made by footfall::sim::GenerateCourse (components/sim/src/course_families.cpp; the families'
 # ranges and why they are walkable: docs/scenarios.md). The robot starts at the origin, left foot

@@ -125,6 +125,12 @@ TEST(CourseFamilies, OptionsOutsideTheirRangesAreRejected) {
   } catch (const std::invalid_argument& e) {
     EXPECT_EQ(std::string(e.what()), "SparseOptions.max_step_m = 0.28: must be >= min_step_m = 0.3");
   }
+  TouchingOptions t;
+  t.min_step_m = 0.011;
+  t.max_step_m = 0.014;  // no multiple of the 5 mm top lattice in between
+  EXPECT_THROW(GenerateTouching(t, 1), std::invalid_argument);
+  t.max_step_m = 0.015;  // a lattice value, but three tiles touching each other cannot all differ by 1.1-1.5 cm
+  EXPECT_THROW(GenerateTouching(t, 1), std::invalid_argument);
   KinkedBeamOptions k;
   k.frame.length_m = 0.5;
   EXPECT_THROW(GenerateKinkedBeam(k, 1), std::invalid_argument);

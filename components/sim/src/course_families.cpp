@@ -334,7 +334,8 @@ Scenario GenerateTouching(const TouchingOptions& o, std::uint64_t seed) {
   CheckOrder(T, "min_step_m", o.min_step_m, "max_step_m", o.max_step_m);
   CheckOrder(T, "min_top_m", o.min_top_m, "max_top_m", o.max_top_m);
   CheckOrder(T, "1.5 min_length_m", 1.5 * o.min_length_m, "max_length_m", o.max_length_m);  // columns can end together
-  if (o.max_step_m - o.min_step_m < kTopLattice - 1e-12 && std::fmod(o.min_step_m + 1e-9, kTopLattice) > 2e-9)
+  // Tops sit on a 5 mm lattice, so some multiple of 5 mm must be an allowed difference.
+  if (std::ceil(o.min_step_m / kTopLattice - 1e-9) * kTopLattice > o.max_step_m + 1e-9)
     throw std::invalid_argument("TouchingOptions.min_step_m..max_step_m must hold a multiple of 5 mm");
   std::mt19937_64 rng = Rng(seed, 3);
   // The tiles touch the start platform: its front at 0.15 m, clear of the robot's start
@@ -379,7 +380,7 @@ Scenario GenerateTouching(const TouchingOptions& o, std::uint64_t seed) {
         if (Touch(tiles[i], tiles[j])) earlier[i].push_back(j);
     }
     std::vector<double> top(n, 0.0);
-    long budget = 200000;
+    long budget = 50000;  // node visits before trying a new layout
     auto fits = [&](int i, double z) {
       auto ok = [&](double other) {
         const double d = std::abs(z - other);
@@ -403,7 +404,11 @@ Scenario GenerateTouching(const TouchingOptions& o, std::uint64_t seed) {
       return false;
     };
     if (!assign(0)) {
-      if (layout > 50) throw std::logic_error("GenerateTouching: no heights fit (seed " + std::to_string(seed) + ")");
+      // Three tiles touching each other must differ pairwise: with the defaults (1-2 cm)
+      // this always fits; a narrower step range may never.
+      if (layout > 50)
+        throw std::invalid_argument("TouchingOptions: no tops fit min_step_m..max_step_m over 50 layouts (seed " +
+                                    std::to_string(seed) + "); widen the step range");
       continue;  // a new layout
     }
     int count[2] = {0, 0};
@@ -647,7 +652,7 @@ std::string CourseFileText(const std::string& family, std::uint64_t seed) {
   const Family* f = FindFamily(draw.family);
   std::ostringstream os;
   os << "# Course family '" << family << "', seed " << seed << ": footfall scenario generate --family " << family
-     << " --seed " << seed << " --count 1\n";
+     << " --seed " << seed << " --out DIR\n";
   if (family == "mixed")
     os << "# mixed draws one family per seed: this is family '" << draw.family << "', seed " << draw.seed << ".\n";
   os << "# " << draw.family << ": " << f->summary << ".\n"
