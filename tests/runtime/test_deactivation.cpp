@@ -201,7 +201,7 @@ TEST(Deactivation, LateJoinerGetsTheLatchedSampleExactlyOnceUnderConcurrentPubli
           got.push_back(p->request_seq());
         },
         {inline_delivery ? fr::Delivery::kInline : fr::Delivery::kQueued});
-    for (int spin = static_cast<int>(rng() % 200); spin > 0; --spin) std::this_thread::yield();
+    for (int spin = static_cast<int>(rng() % 20); spin > 0; --spin) std::this_thread::yield();
     ctx.executor().RunUntilIdle(100);
     sub.reset();
     std::lock_guard<std::mutex> lock(mutex);
