@@ -160,7 +160,10 @@ TEST(LaunchConfig, EveryShippedConfigLoads) {
   // Cartographer's habit: a test loads every config file the project ships.
   int n = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(FOOTFALL_SOURCE_DIR "/launch_configs")) {
-    if (entry.path().extension() != ".yaml" || entry.path().string().find("/scenarios/") != std::string::npos) continue;
+    // Scenario and course files (launch_configs/scenarios, launch_configs/courses) are not launch configs.
+    if (entry.path().extension() != ".yaml" || entry.path().string().find("/scenarios/") != std::string::npos ||
+        entry.path().string().find("/launch_configs/courses/") != std::string::npos)
+      continue;
     EXPECT_NO_THROW(fr::LoadLaunchConfig(entry.path().string())) << entry.path();
     ++n;
   }
