@@ -354,6 +354,26 @@ TEST_F(FootstepPlannerComponentTest, RequestInWrongFrameIsRejected) {
   ExpectRejected(r, "frame 'world'");
 }
 
+// The planner's refusals are on /diagnostics too, with the reason.
+TEST_F(FootstepPlannerComponentTest, RefusedRequestIsCountedOnDiagnostics) {
+  auto& diag = g_.Capture<diagnostic_msgs::msg::DiagnosticArray>("/diagnostics", QosProfile::Reliable(10));
+  SendMap(FloorMap(1.0));
+  auto r = Request(1.0, 3);
+  r.header().frame_id("world");
+  ExpectRejected(r, "frame 'world'");
+  g_.AdvanceTo(3.5);  // past the next diagnostics period
+  bool counted = false, reason = false;
+  for (const auto& a : diag.messages)
+    for (const auto& st : a->status())
+      if (st.name() == "footstep_planner")
+        for (const auto& kv : st.values()) {
+          counted |= kv.key() == "rejected.request" && kv.value() == "1";
+          reason |= kv.key() == "rejected.request.last_reason" && kv.value().find("frame 'world'") != std::string::npos;
+        }
+  EXPECT_TRUE(counted) << diag.messages.size() << " arrays";
+  EXPECT_TRUE(reason);
+}
+
 TEST_F(FootstepPlannerComponentTest, NanCommandOrTooManyStepsIsRejected) {
   SendMap(FloorMap(1.0));
   auto r = Request(1.0, 4);

@@ -21,6 +21,7 @@
 #include "footfall/planning/footstep_planner.hpp"
 #include "footfall/planning/replan_policy.hpp"
 #include "footfall/runtime/component_registry.hpp"
+#include "footfall/runtime/diagnostics.hpp"
 #include "map_conversion.hpp"
 
 namespace footfall::planning {
@@ -97,18 +98,21 @@ class FootstepPlannerComponent : public runtime::Component {
     planner_ = std::make_unique<FootstepPlanner>(o);  // validates the options
     policy_ = std::make_unique<ReplanPolicy>(rp);
 
+    diagnostics();  // on /diagnostics from the start
     plan_pub_ = create_publisher<footfall::msg::FootstepPlan>("/planning/footsteps", QosProfile::Reliable(4), 8);
     map_sub_ = create_subscription<footfall::msg::TerrainMap>(
         "/terrain/map", QosProfile::Reliable(1), [this](const std::shared_ptr<const footfall::msg::TerrainMap>& m) { OnMap(*m); });
     vio_sub_ = create_subscription<geometry_msgs::msg::PoseStamped>(
         "/vio/pose", QosProfile::BestEffort(10), [this](const std::shared_ptr<const geometry_msgs::msg::PoseStamped>& p) {
           if (p->header().frame_id() != vio_frame_) {
+            diagnostics().Reject("vio_pose", "frame '" + p->header().frame_id() + "', '" + vio_frame_ + "' expected");
             if (++foreign_frame_poses_ % 100 == 1)
               logger()->warn("VIO pose in frame '{}' refused ('{}' expected; {} so far)", p->header().frame_id(), vio_frame_,
                              foreign_frame_poses_);
             return;
           }
           if (!mc::IsValid(p->pose())) {
+            diagnostics().Reject("vio_pose", "NaN or a non-unit quaternion");
             if (++bad_poses_ % 100 == 1) logger()->warn("VIO pose with NaN or a non-unit quaternion refused ({} so far)", bad_poses_);
             return;
           }
@@ -166,16 +170,19 @@ class FootstepPlannerComponent : public runtime::Component {
       OnRequest(*r);
     }
     if (m.header().frame_id() != "base_level") {
+      diagnostics().Reject("map", "frame '" + m.header().frame_id() + "', base_level expected");
       logger()->warn("TerrainMap in frame '{}' refused (base_level expected)", m.header().frame_id());
       has_map_ = false;  // as for a malformed map: the newest map is unusable, so is the older one
       return;
     }
     if (!mc::IsValid(m.base_pose()) && !m.empty()) {
+      diagnostics().Reject("map", "invalid base pose");
       logger()->warn("TerrainMap with an invalid base pose refused");
       has_map_ = false;
       return;
     }
     if (const std::string why = mapping::GeometryFromMsg(m, &map_); !why.empty()) {
+      diagnostics().Reject("map", "malformed: " + why);
       logger()->warn("malformed TerrainMap refused: {}", why);
       has_map_ = false;  // never plan on a map we could not read
       return;
@@ -189,6 +196,7 @@ class FootstepPlannerComponent : public runtime::Component {
   void OnRequest(const footfall::msg::FootstepRequest& r) {
     auto reject = [&](const std::string& why) {
       ++rejected_;
+      diagnostics().Reject("request", why);
       logger()->warn("request {} rejected: {}", r.seq(), why);
       policy_->Stop();  // the controller walks no plan of ours now
       Publish(r.seq(), 0, false, kMsgRejected, why, nullptr, 0, Eigen::Isometry3d::Identity(), {},
@@ -335,7 +343,10 @@ class FootstepPlannerComponent : public runtime::Component {
               const Eigen::Isometry3d& stance_map, const PlanResult& result) {
     const std::uint8_t status = result.status == PlanStatus::kOk ? kMsgOk
                                 : result.status == PlanStatus::kNoFeasiblePlan ? kMsgNoFeasible : kMsgRejected;
-    if (status != kMsgOk) logger()->warn("plan {} rev {}: {}: {}", seq, revision, ToString(result.status), result.Reason());
+    if (status != kMsgOk) {
+      diagnostics().Count("plans_failed");
+      logger()->warn("plan {} rev {}: {}: {}", seq, revision, ToString(result.status), result.Reason());
+    }
     Publish(seq, revision, unsolicited, status, status == kMsgOk ? "" : result.Reason(), result.steps.data(),
             status == kMsgOk ? result.num_steps : 0, stance_map, result, stance_side);
   }
