@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <new>
 
+#include "fixtures/in_process.hpp"
 #include "footfall/runtime/component.hpp"
 
 namespace {
@@ -63,16 +64,9 @@ void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::fre
 void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 namespace fr = footfall::runtime;
+using footfall::test::Named;
 using footfall::msg::RobotState;
 
-namespace {
-fr::ComponentOptions Named(fr::Context* c, const std::string& name) {
-  fr::ComponentOptions o;
-  o.context = c;
-  o.name = name;
-  return o;
-}
-}  // namespace
 
 TEST(Allocations, TheCounterSeesAnAllocation) {
   // The counter itself works (else every zero below would mean nothing).

@@ -17,6 +17,7 @@
 #include <random>
 #include <thread>
 
+#include "fixtures/in_process.hpp"
 #include "footfall/runtime/component.hpp"
 
 namespace {
@@ -29,23 +30,11 @@ extern "C" int sched_yield() noexcept {
 }
 
 namespace fr = footfall::runtime;
+using footfall::test::InProcess;
+using footfall::test::Named;
 using footfall::msg::FootstepPlan;
 
 namespace {
-
-fr::ContextOptions InProcess(int threads) {
-  fr::ContextOptions o;
-  o.enable_dds = false;
-  o.executor_threads = threads;
-  return o;
-}
-
-fr::ComponentOptions Named(fr::Context* c, const std::string& name) {
-  fr::ComponentOptions o;
-  o.context = c;
-  o.name = name;
-  return o;
-}
 
 std::shared_ptr<const FootstepPlan> Plan(std::uint32_t seq) {
   auto p = std::make_shared<FootstepPlan>();

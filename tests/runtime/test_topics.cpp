@@ -11,27 +11,16 @@
 
 #include <sstream>
 
+#include "fixtures/in_process.hpp"
 #include "footfall/runtime/component.hpp"
 
 namespace fr = footfall::runtime;
+using footfall::test::InProcess;
+using footfall::test::Named;
 using footfall::msg::FootstepPlan;
 using footfall::msg::RobotState;
 
 namespace {
-
-fr::ContextOptions InProcess(int threads = 2) {
-  fr::ContextOptions o;
-  o.enable_dds = false;
-  o.executor_threads = threads;
-  return o;
-}
-
-fr::ComponentOptions Named(fr::Context* c, const std::string& name) {
-  fr::ComponentOptions o;
-  o.context = c;
-  o.name = name;
-  return o;
-}
 
 class Talker : public fr::Component {
  public:

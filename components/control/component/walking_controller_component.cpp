@@ -368,7 +368,7 @@ class WalkingControllerComponent : public runtime::Component {
   }
 
   void ApplyMailbox(double t) {
-    std::array<PendingPlan, kMailboxSlots> plans;
+    std::array<PendingPlan, kMailboxSlots>& plans = taken_;  // a member: nothing built per tick
     int n_plans = 0;
     bool stop = false, walk = false;
     Eigen::Vector3d walk_cmd;
@@ -541,6 +541,7 @@ class WalkingControllerComponent : public runtime::Component {
   std::mutex mailbox_mutex_;  // the mailbox and the gate
   std::unique_ptr<PlanGate> gate_;
   std::array<PendingPlan, kMailboxSlots> mailbox_{};
+  std::array<PendingPlan, kMailboxSlots> taken_{};  // the control thread's copy of what it took
   int mailbox_head_ = 0, mailbox_count_ = 0;
   std::atomic<double> state_time_{0.0};
   std::atomic<std::uint32_t> newest_request_{0};
