@@ -35,6 +35,57 @@ bool SimClock::Advance(Time t) {
   return true;
 }
 
+void SimClock::Reset(Time t) {
+  std::vector<std::shared_ptr<ResetSlot>> resets;
+  Time from;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    from = Time{now_ns_.load(std::memory_order_relaxed)};
+    now_ns_.store(t.ns, std::memory_order_release);
+    resets = reset_observers_;
+  }
+  resets_.fetch_add(1, std::memory_order_acq_rel);
+  for (const auto& o : resets) {
+    CallGate::Scope call(o->gate);
+    if (call) o->fn(from, t);
+  }
+  // Due timers at `t` fire now, as after any Advance().
+  std::shared_ptr<const ObserverList> observers;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    observers = observers_;
+  }
+  advanced_.notify_all();
+  for (const auto& o : *observers) {
+    CallGate::Scope call(o->gate);
+    if (call) o->fn(t);
+  }
+}
+
+int SimClock::AddResetObserver(ResetObserver observer) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto slot = std::make_shared<ResetSlot>();
+  slot->id = next_id_;
+  slot->fn = std::move(observer);
+  reset_observers_.push_back(std::move(slot));
+  return next_id_++;
+}
+
+void SimClock::RemoveResetObserver(int id) {
+  std::shared_ptr<ResetSlot> removed;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (auto it = reset_observers_.begin(); it != reset_observers_.end(); ++it) {
+      if ((*it)->id == id) {
+        removed = *it;
+        reset_observers_.erase(it);
+        break;
+      }
+    }
+  }
+  if (removed) removed->gate.Close();
+}
+
 int SimClock::AddObserver(Observer observer) {
   std::lock_guard<std::mutex> lock(mutex_);
   auto slot = std::make_shared<ObserverSlot>();

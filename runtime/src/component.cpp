@@ -72,6 +72,32 @@ std::unique_ptr<Timer> Component::create_wall_timer(double period_s, std::functi
   return context_->timers().Create(ClockType::kWall, SecondsToNs(period_s), strand_, std::move(callback));
 }
 
+std::unique_ptr<Component::ClockResetHandle> Component::on_clock_reset(
+    std::function<void(Time from, Time to)> callback) {
+  auto state = std::make_shared<ClockResetHandle::State>();
+  state->fn = std::move(callback);
+  SimClock* sim = context_->sim_clock();
+  if (sim == nullptr) return std::make_unique<ClockResetHandle>(nullptr, -1, std::move(state));
+  std::weak_ptr<ClockResetHandle::State> weak = state;
+  std::shared_ptr<Strand> strand = strand_;
+  // On the clock's thread: post to the strand, so the callback is ordered with the
+  // component's other callbacks and never races them.
+  const int id = sim->AddResetObserver([weak, strand](Time from, Time to) {
+    strand->Post([weak, from, to] {
+      const auto st = weak.lock();
+      if (!st) return;
+      CallGate::Scope call(st->gate);
+      if (call) st->fn(from, to);
+    });
+  });
+  return std::make_unique<ClockResetHandle>(sim, id, std::move(state));
+}
+
+Component::ClockResetHandle::~ClockResetHandle() {
+  if (clock_ != nullptr) clock_->RemoveResetObserver(id_);
+  state_->gate.Close();  // a posted call in flight finishes first
+}
+
 Diagnostics& Component::diagnostics() {
   std::call_once(diagnostics_once_, [this] { diagnostics_ = Diagnostics::ForComponent(*this); });
   return *diagnostics_;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "footfall/runtime/logger.hpp"
+
 namespace footfall::runtime {
 
 Context::Context(ContextOptions options)
@@ -37,15 +39,36 @@ void Context::FollowClockTopic() {
   QosProfile qos = QosProfile::BestEffort(1);
   auto core = std::make_shared<SubscriptionCore<rosgraph_msgs::msg::Clock>>(
       "/clock",
-      [this](const std::shared_ptr<const rosgraph_msgs::msg::Clock>& c) {
-        sim_->Advance(Time{static_cast<std::int64_t>(c->clock().sec()) * kNsPerSecond +
-                           c->clock().nanosec()});
+      [this](const std::shared_ptr<const rosgraph_msgs::msg::Clock>& c, const MessageInfo& info) {
+        OnClockSample(Time{static_cast<std::int64_t>(c->clock().sec()) * kNsPerSecond + c->clock().nanosec()}, info);
       },
       Delivery::kInlineAnyThread, 1, clock_strand_);  // Advance is thread-safe: no executor hop
   topic.Add(core, qos.durability);
   topic.EnsureReader(qos);
   clock_subscription_ =
       std::make_shared<Subscription<rosgraph_msgs::msg::Clock>>(&topic, core, qos);
+}
+
+void Context::OnClockSample(Time t, const MessageInfo& info) {
+  // One reader thread calls this, so Advance and Reset never run concurrently.
+  const Time now = sim_->Now();
+  const bool first = !has_clock_writer_;
+  const bool new_writer = !first && info.publisher_guid != clock_writer_;
+  has_clock_writer_ = true;
+  clock_writer_ = info.publisher_guid;
+  if (t.ns >= now.ns) {
+    sim_->Advance(t);
+    return;
+  }
+  // Back in time. A late sample of the same simulator is dropped (time never rewinds for
+  // it); a simulator that restarted (a new /clock writer, or the same one more than
+  // kClockResetAfterNs back) starts a new timeline, which the graph follows.
+  if (!first && (new_writer || now.ns - t.ns > kClockResetAfterNs)) {
+    GetLogger("clock")->warn("clock reset: /clock went back from {:.3f} s to {:.3f} s ({}); following the new timeline",
+                             now.seconds(), t.seconds(),
+                             new_writer ? "new writer " + GuidToString(info.publisher_guid) : std::string("same writer"));
+    sim_->Reset(t);
+  }
 }
 
 void Context::RegisterLoop(PeriodicLoop* loop) {

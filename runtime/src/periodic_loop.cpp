@@ -69,6 +69,7 @@ void PeriodicLoop::Start() {
   if (sim_clock_) {
     next_sim_deadline_ns_ = sim_clock_->Now().ns + period_ns_;
     next_index_ = 0;
+    sim_reset_observer_ = sim_clock_->AddResetObserver([this](Time, Time to) { OnSimReset(to); });
     sim_observer_ = sim_clock_->AddObserver([this](Time t) { OnSimAdvance(t); });
     return;
   }
@@ -80,7 +81,8 @@ void PeriodicLoop::Stop() {
   stop_ = true;
   if (sim_clock_) {
     sim_clock_->RemoveObserver(sim_observer_);  // waits for a tick in another thread
-    sim_observer_ = -1;
+    sim_clock_->RemoveResetObserver(sim_reset_observer_);
+    sim_observer_ = sim_reset_observer_ = -1;
     return;
   }
   // From its own tick: the thread sees stop_ after this tick and ends; the destructor or
@@ -98,6 +100,12 @@ void PeriodicLoop::RunTick(std::uint64_t index, Time deadline, Time now) {
   tick_time_.Record(dt);
   if (dt > period_ns_) overruns_.fetch_add(1, std::memory_order_relaxed);
   ticks_.fetch_add(1, std::memory_order_relaxed);
+}
+
+void PeriodicLoop::OnSimReset(Time to) {
+  // The clock's source restarted: the loop's period boundaries start again from `to`
+  // (same thread as OnSimAdvance: the clock's source).
+  next_sim_deadline_ns_ = to.ns + period_ns_;
 }
 
 void PeriodicLoop::OnSimAdvance(Time now) {

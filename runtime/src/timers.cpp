@@ -85,7 +85,10 @@ void TimerService::Start() {
       }
     }
   }
-  if (sim_) sim_observer_ = sim_->AddObserver([this](Time t) { OnSimAdvance(t); });
+  if (sim_) {
+    sim_reset_observer_ = sim_->AddResetObserver([this](Time, Time to) { OnSimReset(to); });
+    sim_observer_ = sim_->AddObserver([this](Time t) { OnSimAdvance(t); });
+  }
   wall_thread_ = std::thread([this] { WallLoop(); });
 }
 
@@ -98,7 +101,8 @@ void TimerService::Stop() {
   cv_.notify_all();
   if (wall_thread_.joinable()) wall_thread_.join();
   if (sim_ && sim_observer_ >= 0) sim_->RemoveObserver(sim_observer_);
-  sim_observer_ = -1;
+  if (sim_ && sim_reset_observer_ >= 0) sim_->RemoveResetObserver(sim_reset_observer_);
+  sim_observer_ = sim_reset_observer_ = -1;
   std::lock_guard<std::mutex> lock(mutex_);
   running_ = false;
 }
@@ -119,6 +123,13 @@ void TimerService::WallLoop() {
     }
     cv_.wait_for(lock, std::chrono::nanoseconds(std::max<std::int64_t>(next - wall_->Now().ns, 0)));
   }
+}
+
+void TimerService::OnSimReset(Time to) {
+  // A new timeline: every timer's next expiry is one period from its start, as when it was
+  // created (otherwise a clock that restarted from 0 would wait out the old run's time).
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (auto& s : sim_timers_) s->next_ns = to.ns + s->period_ns;
 }
 
 void TimerService::OnSimAdvance(Time now) {

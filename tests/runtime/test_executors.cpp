@@ -57,6 +57,62 @@ TEST(SimClock, NeverGoesBackwards) {
   EXPECT_EQ(c.Now().ns, 100);
 }
 
+// A simulator that restarted (another host's, from zero): Reset moves time back, tells
+// its reset observers first, then fires what is due at the new time.
+TEST(SimClock, ResetGoesBackAndTellsItsObserversFirst) {
+  fr::SimClock c;
+  std::vector<std::string> calls;
+  c.AddResetObserver([&](fr::Time from, fr::Time to) { calls.push_back("reset " + std::to_string(from.ns) + "->" + std::to_string(to.ns)); });
+  c.AddObserver([&](fr::Time t) { calls.push_back("advance " + std::to_string(t.ns)); });
+  c.Advance(fr::Time{5000});
+  c.Reset(fr::Time{10});
+  EXPECT_EQ(c.Now().ns, 10);
+  EXPECT_EQ(c.resets(), 1u);
+  EXPECT_TRUE(c.Advance(fr::Time{20})) << "after the reset the new timeline moves forward";
+  EXPECT_EQ(calls, (std::vector<std::string>{"advance 5000", "reset 5000->10", "advance 10", "advance 20"}));
+}
+
+// After a reset a timer and a loop fire one period into the new timeline, not after the
+// old run's time has passed again (the vision host stood still for the old run's length).
+TEST(SimClock, TimersAndLoopsRearmOnAReset) {
+  fr::ContextOptions o;
+  o.enable_dds = false;
+  o.clock = fr::ClockType::kSimulated;
+  o.executor_threads = 0;
+  fr::Context ctx(o);
+  fr::ComponentOptions co;
+  co.context = &ctx;
+  co.name = "c";
+  fr::Component c(co);
+  int fired = 0, ticks = 0;
+  auto t = c.create_timer(0.01, [&] { ++fired; });
+  fr::PeriodicLoop loop("l", 10'000'000, [&](const fr::TickInfo&) { ++ticks; }, ctx.sim_clock());
+  std::vector<std::pair<std::int64_t, std::int64_t>> resets;
+  auto handle = c.on_clock_reset([&](fr::Time from, fr::Time to) { resets.emplace_back(from.ns, to.ns); });
+  ctx.Start();
+  loop.Start();
+  ctx.sim_clock()->Advance(fr::Time{60'000'000'000LL});  // a minute into the old run
+  ctx.executor().RunUntilIdle();
+  fired = ticks = 0;
+  ctx.sim_clock()->Reset(fr::Time{0});
+  for (int ms = 1; ms <= 100; ++ms) {
+    ctx.sim_clock()->Advance(fr::Time{ms * 1'000'000LL});
+    ctx.executor().RunUntilIdle();
+  }
+  EXPECT_EQ(fired, 10);
+  EXPECT_EQ(ticks, 10);
+  ASSERT_EQ(resets.size(), 1u) << "on_clock_reset runs once, on the component's strand";
+  EXPECT_EQ(resets[0].first, 60'000'000'000LL);
+  EXPECT_EQ(resets[0].second, 0);
+  // A destroyed handle is never called again.
+  handle.reset();
+  ctx.sim_clock()->Reset(fr::Time{0});
+  ctx.executor().RunUntilIdle();
+  EXPECT_EQ(resets.size(), 1u);
+  loop.Stop();
+  ctx.Stop();
+}
+
 TEST(Timers, SimulatedTimerFiresOncePerPeriodOfSimulatedTime) {
   fr::ContextOptions o;
   o.enable_dds = false;

@@ -249,6 +249,42 @@ TEST_F(TwoHostFaults, LinkCutForTwoSecondsRobotStandsThenWalksOn) {
   EXPECT_EQ(watcher_->world()->outcome(), "success") << Outcome() << Logs();
 }
 
+// The motion host (robot, controller) killed mid-walk and started again under a running
+// vision host: the new simulator's /clock starts again from zero, on a new writer. The
+// vision host must follow the reset (not wait for time to pass its old clock), drop what
+// it holds from the old run (poses, requests, plans), and plan for the new robot, which
+// walks the course from its start to the goal.
+TEST_F(TwoHostFaults, MotionHostRestartedUnderARunningVisionHostWalksTheCourseAgain) {
+  WalkOntoTheStones();
+  motion_->Kill(SIGKILL);
+  motion_.reset();
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  ASSERT_TRUE(vision_->Running()) << "the vision host died with the motion host" << Logs();
+  StartMotion();
+  // The new robot starts at step 0: wait for its first status, then for it to walk.
+  ASSERT_TRUE(WaitFor([&] { return watcher_->world() && watcher_->world()->header().stamp().sec() < 3 && Steps() == 0; }, 30))
+      << "no status from the restarted motion host" << Logs();
+  const auto restarted = std::chrono::steady_clock::now();
+  const bool walking = WaitFor([&] { return Steps() >= 2; }, 40);
+  const double to_walk = std::chrono::duration<double>(std::chrono::steady_clock::now() - restarted).count();
+  ASSERT_TRUE(walking) << "the restarted robot got no plan: steps " << Steps() << ", " << Outcome() << Logs();
+  ASSERT_TRUE(WaitFor([&] { return watcher_->world()->outcome() != "running"; }, 80)) << Outcome() << Logs();
+  std::printf("[fault] motion host SIGKILL and restart: second step %.2f s after the restart; outcome %s\n", to_walk,
+              Outcome().c_str());
+  EXPECT_EQ(watcher_->world()->outcome(), "success") << Outcome() << Logs();
+  EXPECT_TRUE(vision_->Running()) << Logs();
+  const std::string vision_log = Slurp(dir_ + "/vision_host1.log");
+  const auto reset_at = vision_log.find("clock reset");
+  ASSERT_NE(reset_at, std::string::npos) << Logs();
+  // Served from the first request: nothing of the old run refused the new one (before, the
+  // VIO refused every new WorldState as older, the planner every request for want of a
+  // pose, and the new robot waited until its clock passed the old run's).
+  const std::string after = vision_log.substr(reset_at);
+  EXPECT_EQ(after.find("refused"), std::string::npos) << Logs();
+  EXPECT_EQ(after.find("rejected"), std::string::npos) << Logs();
+  EXPECT_EQ(Slurp(dir_ + "/motion_host2.log").find("not usable"), std::string::npos) << Logs();
+}
+
 // A second plan writer on the domain, in another process: every real plan is answered by a
 // forged revision with its landing 15 cm off (it made the robot fall before the gate). The
 // controller binds its requests to the planner that answered them, refuses the forgeries,

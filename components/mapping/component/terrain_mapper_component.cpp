@@ -81,6 +81,16 @@ class TerrainMapperComponent : public runtime::Component {
     image_sub_ = create_subscription<sensor_msgs::msg::Image>(
         "/camera/depth/image_raw", QosProfile::BestEffort(2),
         [this](const std::shared_ptr<const sensor_msgs::msg::Image>& img) { OnFrame(img); });
+    // A restarted simulator: poses and a waiting frame of the old run would pair the new
+    // run's frames with old poses (or refuse them as older), so the buffers start again.
+    reset_ = on_clock_reset([this](runtime::Time, runtime::Time) {
+      pelvis_poses_.Clear();
+      camera_poses_.Clear();
+      has_last_pose_ = false;
+      newest_pelvis_ = newest_camera_ = -1e300;
+      pending_.reset();
+      diagnostics().Count("clock_resets");
+    });
   }
 
  private:
@@ -284,6 +294,7 @@ class TerrainMapperComponent : public runtime::Component {
   std::shared_ptr<runtime::Subscription<sensor_msgs::msg::CameraInfo>> info_sub_;
   std::shared_ptr<runtime::Subscription<geometry_msgs::msg::PoseStamped>> pelvis_sub_, camera_sub_;
   std::shared_ptr<runtime::Subscription<sensor_msgs::msg::Image>> image_sub_;
+  std::unique_ptr<ClockResetHandle> reset_;  // last: unregistered before the state goes
 };
 
 }  // namespace footfall::mapping

@@ -139,6 +139,17 @@ class FootstepPlannerComponent : public runtime::Component {
           }
           OnRequest(*r);
         });
+    // A restarted simulator (a new motion host): its requests start again at 1 and its
+    // poses from zero. The old run's poses, map, waiting request and walked plan go.
+    reset_ = on_clock_reset([this](runtime::Time, runtime::Time) {
+      poses_.Clear();
+      newest_pose_ = -1e300;
+      has_map_ = false;
+      pending_.reset();
+      active_ = Active{};
+      policy_->Stop();
+      diagnostics().Count("clock_resets");
+    });
   }
 
   // What the policy did over the run, for logs and reports (revisions per reason and the
@@ -410,6 +421,7 @@ class FootstepPlannerComponent : public runtime::Component {
   std::shared_ptr<runtime::Subscription<footfall::msg::TerrainMap>> map_sub_;
   std::shared_ptr<runtime::Subscription<geometry_msgs::msg::PoseStamped>> vio_sub_;
   std::shared_ptr<runtime::Subscription<footfall::msg::FootstepRequest>> request_sub_;
+  std::unique_ptr<ClockResetHandle> reset_;  // last: unregistered before the state goes
 };
 
 }  // namespace footfall::planning

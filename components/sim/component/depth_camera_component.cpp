@@ -41,6 +41,9 @@ class DepthCameraComponent : public runtime::Component {
         "/sim/world", QosProfile::Reliable(1),
         [this](const std::shared_ptr<const footfall::msg::WorldState>& w) { world_ = w; });
     timer_ = create_timer(1.0 / rate, [this] { Capture(); });
+    // A restarted simulator: the world seen last belongs to the old run (its stamp is in
+    // the new run's future), so no frame is taken from it.
+    reset_ = on_clock_reset([this](runtime::Time, runtime::Time) { world_.reset(); });
     PublishInfo();
   }
 
@@ -119,6 +122,7 @@ class DepthCameraComponent : public runtime::Component {
   std::shared_ptr<runtime::Publisher<sensor_msgs::msg::CameraInfo>> info_pub_;
   std::shared_ptr<runtime::Subscription<footfall::msg::WorldState>> world_sub_;
   std::unique_ptr<runtime::Timer> timer_;
+  std::unique_ptr<ClockResetHandle> reset_;  // last: unregistered before the state goes
 };
 
 }  // namespace footfall::sim

@@ -26,6 +26,7 @@ class VioComponent : public runtime::Component {
     v.position_random_walk = declare_parameter<double>("position_random_walk", 0.002, {"drift, m/sqrt(s)", 0.0, 1.0});
     v.yaw_random_walk = declare_parameter<double>("yaw_random_walk", 0.001, {"drift, rad/sqrt(s)", 0.0, 1.0});
     v.seed = static_cast<std::uint64_t>(declare_parameter<int>("seed", 1, {"noise seed", 0, 2e9}));
+    vio_options_ = v;
     vio_ = std::make_unique<VioModel>(v);
     diagnostics();  // on /diagnostics from the start
     pelvis_pub_ = create_publisher<geometry_msgs::msg::PoseStamped>("/vio/pose", QosProfile::BestEffort(10), 8);
@@ -34,6 +35,13 @@ class VioComponent : public runtime::Component {
         "/sim/world", QosProfile::Reliable(1),
         [this](const std::shared_ptr<const footfall::msg::WorldState>& w) { OnWorld(w); });
     timer_ = create_timer(1.0 / v.rate_hz, [this] { Sample(); });
+    // A restarted simulator: a new run, so a fresh estimate (a T265 restarted with the robot).
+    reset_ = on_clock_reset([this](runtime::Time, runtime::Time) {
+      world_.reset();
+      last_t_ = -1.0;
+      vio_ = std::make_unique<VioModel>(vio_options_);
+      diagnostics().Count("clock_resets");
+    });
   }
 
  private:
@@ -81,12 +89,14 @@ class VioComponent : public runtime::Component {
     pub->Publish(std::move(m));
   }
 
+  VioOptions vio_options_;
   std::unique_ptr<VioModel> vio_;
   std::shared_ptr<const footfall::msg::WorldState> world_;
   double last_t_ = -1.0;
   std::shared_ptr<runtime::Publisher<geometry_msgs::msg::PoseStamped>> pelvis_pub_, camera_pub_;
   std::shared_ptr<runtime::Subscription<footfall::msg::WorldState>> world_sub_;
   std::unique_ptr<runtime::Timer> timer_;
+  std::unique_ptr<ClockResetHandle> reset_;  // last: unregistered before the state goes
 };
 
 }  // namespace footfall::sim

@@ -35,7 +35,8 @@ class WallClock final : public Clock {
 Time SystemTimeNow();
 
 /// Simulated time. Only its source advances it (the simulator component in-process, or
-/// /clock samples from another host); it never goes backwards. Observers run synchronously
+/// /clock samples from another host); it never goes backwards, except by Reset() when the
+/// source itself restarted (a new simulator: ROS's RCL_ROS_TIME_RESET jump). Observers run synchronously
 /// inside Advance(), in registration order, which is what makes lock-step runs
 /// reproducible: the timers due at a tick fire before Advance() returns.
 class SimClock final : public Clock {
@@ -49,11 +50,25 @@ class SimClock final : public Clock {
   /// /clock sample from another host must not rewind the graph).
   bool Advance(Time t);
 
+  /// The source restarted: time moves to `t`, backwards too. Reset observers run first,
+  /// in registration order (timers and loops re-arm from `t`, components drop what they
+  /// hold of the old timeline), then the advance observers with `t`. Call it from the
+  /// thread that calls Advance() (the /clock reader), never concurrently with it.
+  void Reset(Time t);
+  /// Resets so far.
+  std::uint64_t resets() const { return resets_.load(std::memory_order_acquire); }
+
   /// Called with the new time after every successful Advance(). Returns an id.
   int AddObserver(Observer observer);
   /// When it returns, observer `id` is not running in another thread and is never called
   /// again. From inside that observer it returns at once (the running call finishes).
   void RemoveObserver(int id);
+
+  using ResetObserver = std::function<void(Time from, Time to)>;
+  /// Called by Reset() with the time before and after. Returns an id.
+  int AddResetObserver(ResetObserver observer);
+  /// As RemoveObserver(): when it returns, observer `id` is not running and never runs again.
+  void RemoveResetObserver(int id);
 
   /// Blocks until Now() >= t or `Interrupt()` was called; false if interrupted.
   bool WaitUntil(Time t);
@@ -73,6 +88,13 @@ class SimClock final : public Clock {
   // Copy-on-write: Add/Remove build a new list, Advance takes the current one by
   // reference count, so a tick allocates nothing.
   std::shared_ptr<const ObserverList> observers_ = std::make_shared<const ObserverList>();
+  struct ResetSlot {
+    int id;
+    ResetObserver fn;
+    CallGate gate;
+  };
+  std::vector<std::shared_ptr<ResetSlot>> reset_observers_;  // rare: copied under the lock
+  std::atomic<std::uint64_t> resets_{0};
   int next_id_ = 0;
 };
 

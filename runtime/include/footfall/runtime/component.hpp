@@ -128,6 +128,15 @@ class Component {
   PeriodicLoop* create_wall_loop(const std::string& name, double period_s, PeriodicLoop::TickFn tick,
                                  RealtimeOptions options = {});
 
+  /// Runs `callback(from, to)` on this component's strand when simulated time restarts:
+  /// the clock's source restarted (another host's simulator came back from zero; ROS's
+  /// time-reset jump). A component that holds state stamped in simulated time (pose
+  /// buffers, the newest stamp seen, a plan in progress) drops it there, so it serves the
+  /// new timeline at once instead of refusing it as "older than the last". Never called on
+  /// wall time. Destroying the handle unregisters it: no call runs or starts after that.
+  class ClockResetHandle;
+  std::unique_ptr<ClockResetHandle> on_clock_reset(std::function<void(Time from, Time to)> callback);
+
   /// Posts `task` to this component's strand (runs after its queued callbacks).
   void Post(std::function<void()> task) { strand_->Post(std::move(task)); }
 
@@ -153,6 +162,24 @@ class Component {
   std::vector<std::unique_ptr<PeriodicLoop>> loops_;
   std::once_flag diagnostics_once_;
   std::unique_ptr<Diagnostics> diagnostics_;
+};
+
+class Component::ClockResetHandle {
+ public:
+  struct State {
+    std::function<void(Time, Time)> fn;
+    CallGate gate;
+  };
+  ClockResetHandle(SimClock* clock, int id, std::shared_ptr<State> state)
+      : clock_(clock), id_(id), state_(std::move(state)) {}
+  ~ClockResetHandle();
+  ClockResetHandle(const ClockResetHandle&) = delete;
+  ClockResetHandle& operator=(const ClockResetHandle&) = delete;
+
+ private:
+  SimClock* clock_;
+  int id_;
+  std::shared_ptr<State> state_;
 };
 
 }  // namespace footfall::runtime

@@ -85,7 +85,12 @@ class Context {
   std::unique_ptr<DdsParticipant> dds_;
   std::map<std::string, std::unique_ptr<TopicEntryBase>> topics_;
   std::vector<PeriodicLoop*> loops_;
+  void OnClockSample(Time t, const MessageInfo& info);
+  /// The same /clock writer jumping back further than this restarted its simulation, ns.
+  static constexpr std::int64_t kClockResetAfterNs = 1'000'000'000;
   std::shared_ptr<Strand> clock_strand_;
+  bool has_clock_writer_ = false;  // /clock reader thread only
+  Guid clock_writer_{};
   std::shared_ptr<void> clock_subscription_;
   bool started_ = false;
 };

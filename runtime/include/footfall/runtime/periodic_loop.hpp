@@ -71,6 +71,7 @@ class PeriodicLoop {
  private:
   void ThreadMain();
   void OnSimAdvance(Time now);
+  void OnSimReset(Time to);
   void RunTick(std::uint64_t index, Time deadline, Time now);
 
   std::string name_;
@@ -83,7 +84,7 @@ class PeriodicLoop {
   std::thread thread_;
   std::atomic<bool> running_{false};
   std::atomic<bool> stop_{false};
-  int sim_observer_ = -1;
+  int sim_observer_ = -1, sim_reset_observer_ = -1;
   std::int64_t next_sim_deadline_ns_ = 0;
   std::uint64_t next_index_ = 0;
   std::atomic<bool> realtime_granted_{false};

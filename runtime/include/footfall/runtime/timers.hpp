@@ -56,10 +56,11 @@ class TimerService {
   void Remove(const std::shared_ptr<Timer::State>& s);
   void WallLoop();
   void OnSimAdvance(Time now);
+  void OnSimReset(Time to);
 
   WallClock* wall_;
   SimClock* sim_;
-  int sim_observer_ = -1;
+  int sim_observer_ = -1, sim_reset_observer_ = -1;
   std::mutex mutex_;
   std::condition_variable cv_;
   std::vector<std::shared_ptr<Timer::State>> wall_timers_;
