@@ -24,6 +24,7 @@
 #include <stdexcept>
 
 #include "footfall/runtime/clock.hpp"
+#include "footfall/runtime/idl_schema.hpp"
 
 #include "footfall/runtime/logger.hpp"
 
@@ -123,6 +124,67 @@ rtps::Locator_t ParseLocator(const std::string& address, int default_port) {
 
 }  // namespace
 
+namespace {
+
+// Refusals of one type's samples for exceeding an IDL bound.
+struct BoundRefusals {
+  std::atomic<std::uint64_t> count{0};
+  std::mutex mutex;
+  std::string last_reason;
+};
+
+// The generated type support, with the IDL's bounds checked on the serialized payload
+// before it is read (generated code fills a sequence<T, 8> with whatever length the
+// sender wrote). A refused sample never reaches a subscription: it is counted and logged.
+class BoundsCheckedType final : public dds::TopicDataType {
+ public:
+  BoundsCheckedType(dds::TopicDataType* inner, std::shared_ptr<const IdlSchema> schema, std::string idl_name,
+                    std::shared_ptr<BoundRefusals> refusals)
+      : inner_(inner), schema_(std::move(schema)), idl_name_(std::move(idl_name)), refusals_(std::move(refusals)) {
+    setName(inner_->getName());
+    m_typeSize = inner_->m_typeSize;
+    m_isGetKeyDefined = inner_->m_isGetKeyDefined;
+  }
+  bool serialize(void* data, rtps::SerializedPayload_t* payload) override { return inner_->serialize(data, payload); }
+  bool deserialize(rtps::SerializedPayload_t* payload, void* data) override {
+    std::string why;
+    try {
+      why = schema_->CheckBounds(idl_name_, payload->data, payload->length);
+    } catch (const IdlError& e) {
+      why = std::string("malformed: ") + e.what();
+    }
+    if (why.empty()) return inner_->deserialize(payload, data);
+    const std::uint64_t n = refusals_->count.fetch_add(1, std::memory_order_acq_rel) + 1;
+    {
+      std::lock_guard<std::mutex> lock(refusals_->mutex);
+      refusals_->last_reason = why;
+    }
+    if (n == 1 || n % 100 == 0)
+      GetLogger("dds")->warn("{} sample refused on arrival: {} ({} so far)", getName(), why, n);
+    return false;
+  }
+  std::function<uint32_t()> getSerializedSizeProvider(void* data) override { return inner_->getSerializedSizeProvider(data); }
+  void* createData() override { return inner_->createData(); }
+  void deleteData(void* data) override { inner_->deleteData(data); }
+  bool getKey(void* data, rtps::InstanceHandle_t* ihandle, bool force_md5) override {
+    return inner_->getKey(data, ihandle, force_md5);
+  }
+
+ private:
+  std::unique_ptr<dds::TopicDataType> inner_;
+  std::shared_ptr<const IdlSchema> schema_;
+  std::string idl_name_;
+  std::shared_ptr<BoundRefusals> refusals_;
+};
+
+// The built-in IDL, parsed once per process.
+std::shared_ptr<const IdlSchema> BuiltInSchema() {
+  static const std::shared_ptr<const IdlSchema> schema = std::make_shared<const IdlSchema>(IdlSchema::BuiltIn());
+  return schema;
+}
+
+}  // namespace
+
 struct DdsParticipant::Impl {
   dds::DomainParticipant* participant = nullptr;
   dds::Publisher* publisher = nullptr;
@@ -131,13 +193,22 @@ struct DdsParticipant::Impl {
   std::mutex mutex;
   std::map<std::string, dds::Topic*> topics;  // by DDS topic name
   std::map<std::string, dds::TypeSupport> types;
+  std::map<std::string, std::shared_ptr<BoundRefusals>> bound_refusals;  // by type name
 
   dds::Topic* GetTopic(const std::string& dds_topic, const std::string& type_name,
                        const TypeFactory& factory) {
     std::lock_guard<std::mutex> lock(mutex);
     auto t = types.find(type_name);
     if (t == types.end()) {
-      dds::TypeSupport ts(factory());
+      dds::TopicDataType* generated = factory();
+      const auto schema = BuiltInSchema();
+      dds::TopicDataType* checked = generated;
+      if (schema->Has(type_name) && schema->HasBounds(type_name)) {
+        auto& r = bound_refusals[type_name];
+        if (!r) r = std::make_shared<BoundRefusals>();
+        checked = new BoundsCheckedType(generated, schema, type_name, r);
+      }
+      dds::TypeSupport ts(checked);
       if (ts.get_type_name() != type_name)
         throw std::logic_error(fmt::format("type support names '{}', expected '{}'",
                                            ts.get_type_name(), type_name));
@@ -274,6 +345,21 @@ DdsParticipant::~DdsParticipant() {
     impl_->participant->delete_contained_entities();
     dds::DomainParticipantFactory::get_instance()->delete_participant(impl_->participant);
   }
+}
+
+std::uint64_t DdsParticipant::samples_over_bound(const std::string& type_name, std::string* last_reason) const {
+  std::shared_ptr<BoundRefusals> r;
+  {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    auto it = impl_->bound_refusals.find(type_name);
+    if (it == impl_->bound_refusals.end()) return 0;
+    r = it->second;
+  }
+  if (last_reason) {
+    std::lock_guard<std::mutex> lock(r->mutex);
+    *last_reason = r->last_reason;
+  }
+  return r->count.load(std::memory_order_acquire);
 }
 
 std::string DdsParticipant::guid_prefix() const {

@@ -233,6 +233,15 @@ class CdrReader {
     return s;
   }
   std::size_t remaining() const { return n_ - pos_; }
+  /// Skips `n` primitives of `size` bytes (aligned as the first), without reading them.
+  void Skip(std::size_t size, std::uint64_t n) {
+    if (n == 0) return;
+    std::size_t rel = pos_ - 4;
+    rel = (rel + size - 1) / size * size;
+    pos_ = rel + 4;
+    if (n > (n_ - std::min(pos_, n_)) / size) throw IdlError(fmt::format("{} items of {} bytes run past the payload at byte {}", n, size, pos_));
+    pos_ += static_cast<std::size_t>(n) * size;
+  }
 
  private:
   const std::uint8_t* d_;
@@ -246,6 +255,8 @@ std::string Quote(const std::string& s) {
   for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
   return out + "'";
 }
+
+std::string ResolveStruct(const IdlSchema& schema, const IdlType& t);
 
 class Decoder {
  public:
@@ -261,17 +272,7 @@ class Decoder {
   }
 
  private:
-  std::string Resolve(const IdlType& t) const {
-    if (schema_.Has(t.struct_name)) return t.struct_name;
-    std::string scope = t.primitive;
-    while (!scope.empty()) {
-      if (schema_.Has(scope + t.struct_name)) return scope + t.struct_name;
-      scope = scope.substr(0, scope.size() - 2);
-      const auto k = scope.rfind("::");
-      scope = k == std::string::npos ? "" : scope.substr(0, k + 2);
-    }
-    throw IdlError("unknown type '" + t.struct_name + "' (its IDL is not in the schema)");
-  }
+  std::string Resolve(const IdlType& t) const { return ResolveStruct(schema_, t); }
 
   std::string Primitive(const std::string& p) {
     if (p == "boolean") return r_.Read<std::uint8_t>() ? "true" : "false";
@@ -347,7 +348,110 @@ class Decoder {
   std::size_t max_items_;
 };
 
+// Resolves a member's struct name against the schema, innermost scope first.
+std::string ResolveStruct(const IdlSchema& schema, const IdlType& t) {
+  if (schema.Has(t.struct_name)) return t.struct_name;
+  std::string scope = t.primitive;
+  while (!scope.empty()) {
+    if (schema.Has(scope + t.struct_name)) return scope + t.struct_name;
+    scope = scope.substr(0, scope.size() - 2);
+    const auto k = scope.rfind("::");
+    scope = k == std::string::npos ? "" : scope.substr(0, k + 2);
+  }
+  throw IdlError("unknown type '" + t.struct_name + "' (its IDL is not in the schema)");
+}
+
+std::size_t PrimitiveSize(const std::string& p) {
+  if (p == "boolean" || p == "octet" || p == "uint8" || p == "char" || p == "int8") return 1;
+  if (p == "int16" || p == "uint16") return 2;
+  if (p == "int32" || p == "uint32" || p == "float") return 4;
+  if (p == "int64" || p == "uint64" || p == "double") return 8;
+  throw IdlError("unsupported primitive '" + p + "'");
+}
+
+// Walks a payload as the decoder does, without building text: primitive runs are skipped
+// in one step, so a 1 MB image costs as much as its header.
+class BoundsWalker {
+ public:
+  BoundsWalker(const IdlSchema& schema, CdrReader& r) : schema_(schema), r_(r) {}
+
+  // "" or the first violation, with the member's path.
+  std::string Struct(const std::string& name, const std::string& path) {
+    for (const auto& m : schema_.Get(name).members) {
+      std::string v = Value(m.type, path.empty() ? m.name : path + "." + m.name);
+      if (!v.empty()) return v;
+    }
+    return "";
+  }
+
+ private:
+  std::string Value(const IdlType& t, const std::string& path) {
+    switch (t.kind) {
+      case IdlType::Kind::kPrimitive: r_.Skip(PrimitiveSize(t.primitive), 1); return "";
+      case IdlType::Kind::kString: {
+        const std::string v = r_.ReadString();
+        if (t.bound > 0 && v.size() > t.bound) return fmt::format("{}: a string of {} characters (IDL bound {})", path, v.size(), t.bound);
+        return "";
+      }
+      case IdlType::Kind::kStruct: return Struct(ResolveStruct(schema_, t), path);
+      case IdlType::Kind::kSequence: {
+        const auto n = r_.Read<std::uint32_t>();
+        if (t.bound > 0 && n > t.bound) return fmt::format("{}: {} elements (IDL bound {})", path, n, t.bound);
+        if (n > r_.remaining()) throw IdlError(fmt::format("{}: a sequence of {} items runs past the payload", path, n));
+        return Items(*t.element, n, path);
+      }
+      case IdlType::Kind::kArray: {
+        std::uint64_t n = 1;
+        for (auto d : t.dims) n *= d;
+        return Items(*t.element, n, path);
+      }
+    }
+    return "";
+  }
+
+  std::string Items(const IdlType& e, std::uint64_t n, const std::string& path) {
+    if (e.kind == IdlType::Kind::kPrimitive) {
+      r_.Skip(PrimitiveSize(e.primitive), n);
+      return "";
+    }
+    for (std::uint64_t k = 0; k < n; ++k) {
+      std::string v = Value(e, fmt::format("{}[{}]", path, k));
+      if (!v.empty()) return v;
+    }
+    return "";
+  }
+
+  const IdlSchema& schema_;
+  CdrReader& r_;
+};
+
+bool TypeHasBounds(const IdlSchema& schema, const IdlType& t, int depth) {
+  if (depth > 32) throw IdlError("types nested more than 32 deep");
+  switch (t.kind) {
+    case IdlType::Kind::kPrimitive: return false;
+    case IdlType::Kind::kString: return t.bound > 0;
+    case IdlType::Kind::kSequence: return t.bound > 0 || TypeHasBounds(schema, *t.element, depth + 1);
+    case IdlType::Kind::kArray: return TypeHasBounds(schema, *t.element, depth + 1);
+    case IdlType::Kind::kStruct:
+      for (const auto& m : schema.Get(ResolveStruct(schema, t)).members)
+        if (TypeHasBounds(schema, m.type, depth + 1)) return true;
+      return false;
+  }
+  return false;
+}
+
 }  // namespace
+
+bool IdlSchema::HasBounds(const std::string& struct_name) const {
+  for (const auto& m : Get(struct_name).members)
+    if (TypeHasBounds(*this, m.type, 0)) return true;
+  return false;
+}
+
+std::string IdlSchema::CheckBounds(const std::string& struct_name, const std::uint8_t* data, std::size_t size) const {
+  CdrReader r(data, size);
+  return BoundsWalker(*this, r).Struct(struct_name, "");
+}
 
 void IdlSchema::AddFile(const std::string& text, const std::string& file) {
   Parser(Lex(text, file), file, &structs_).Parse();

@@ -65,6 +65,31 @@ TEST(IdlSchema, FixedArraysDecode) {
   EXPECT_NE(y.find("tick: 3"), std::string::npos) << y;
 }
 
+TEST(IdlSchema, BoundsAreCheckedOnThePayload) {
+  const auto schema = fr::IdlSchema::BuiltIn();
+  EXPECT_TRUE(schema.HasBounds("footfall::msg::dds_::FootstepPlan_"));
+  EXPECT_TRUE(schema.HasBounds("footfall::msg::dds_::FootstepRequest_"));
+  EXPECT_FALSE(schema.HasBounds("sensor_msgs::msg::dds_::Image_"));
+  auto plan = footfall::test::MakePlan(7);
+  plan.steps().resize(8);
+  auto bytes = Serialize(plan);
+  EXPECT_EQ(schema.CheckBounds("footfall::msg::dds_::FootstepPlan_", bytes.data(), bytes.size()), "");
+  plan.steps().resize(10000);
+  bytes = Serialize(plan);
+  EXPECT_EQ(schema.CheckBounds("footfall::msg::dds_::FootstepPlan_", bytes.data(), bytes.size()),
+            "steps: 10000 elements (IDL bound 8)");
+  // A count that claims more than the payload holds is malformed, not a huge allocation.
+  plan.steps().resize(2);
+  bytes = Serialize(plan);
+  bytes.resize(bytes.size() - 40);
+  EXPECT_THROW(schema.CheckBounds("footfall::msg::dds_::FootstepPlan_", bytes.data(), bytes.size()), fr::IdlError);
+  // Unbounded primitive runs are skipped whole: a 1 MB image is checked without reading it.
+  sensor_msgs::msg::Image img;
+  img.data().assign(1 << 20, 1);
+  const auto ib = Serialize(img);
+  EXPECT_EQ(schema.CheckBounds("sensor_msgs::msg::dds_::Image_", ib.data(), ib.size()), "");
+}
+
 TEST(IdlSchema, TruncatedPayloadIsAnError) {
   auto plan = footfall::test::MakePlan(3);
   auto bytes = Serialize(plan);

@@ -196,6 +196,40 @@ TEST(Topics, WithDdsButNoRemoteReaderNothingIsSerialized) {
   EXPECT_EQ(talker.pub->counters().sent_to_dds, 0u);
 }
 
+// The IDL bounds steps to 8, but generated CDR code reads any length: a plan of 20 steps
+// from another participant is refused on arrival (counted, with the member and the
+// bound), and never reaches a subscription; a plan within the bound does.
+TEST(Topics, SampleOverItsIdlBoundFromAnotherParticipantIsRefusedOnArrival) {
+  fr::ContextOptions o;
+  o.executor_threads = 2;
+  o.dds.domain_id = 78;  // a domain no other test uses
+  o.dds.udpv4 = false;
+  fr::Context sender_ctx(o), receiver_ctx(o);
+  Talker talker(Named(&sender_ctx, "talker"));
+  Listener listener(Named(&receiver_ctx, "listener"), fr::Delivery::kInline);
+  sender_ctx.Start();
+  receiver_ctx.Start();
+  ASSERT_TRUE(WaitFor([&] { return talker.pub->remote_readers() > 0; }, 10)) << "the two participants never matched";
+  auto over = std::make_shared<FootstepPlan>();
+  over->request_seq(1);
+  over->steps().resize(20);
+  talker.pub->Publish(std::shared_ptr<const FootstepPlan>(over));
+  auto within = std::make_shared<FootstepPlan>();
+  within->request_seq(2);
+  within->steps().resize(8);
+  talker.pub->Publish(std::shared_ptr<const FootstepPlan>(within));
+  ASSERT_TRUE(WaitFor([&] { return !listener.Got().empty(); }, 10)) << "the plan within the bound never came";
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const auto got = listener.Got();
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0]->request_seq(), 2u);
+  std::string why;
+  EXPECT_EQ(receiver_ctx.dds()->samples_over_bound(fr::MessageTraits<FootstepPlan>::kDdsTypeName, &why), 1u);
+  EXPECT_EQ(why, "steps: 20 elements (IDL bound 8)");
+  receiver_ctx.Stop();
+  sender_ctx.Stop();
+}
+
 TEST(MessageInfo, TwoPublishersInOneProcessAreToldApart) {
   fr::Context ctx(InProcess(0));
   fr::Component a(Named(&ctx, "a")), b(Named(&ctx, "b")), c(Named(&ctx, "c"));

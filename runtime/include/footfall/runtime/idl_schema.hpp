@@ -56,6 +56,13 @@ class IdlSchema {
   /// Decodes one serialized payload (with its 4-byte encapsulation header) of type
   /// `struct_name` into YAML. Sequences of more than `max_items` primitives are cut with
   /// a note. Throws IdlError on a truncated or malformed payload.
+  /// True if `struct_name`, or a struct inside it, has a bounded sequence or string.
+  bool HasBounds(const std::string& struct_name) const;
+  /// The first member of one serialized `struct_name` payload (with its encapsulation
+  /// header) that exceeds its IDL bound, as "steps: 10000 elements (IDL bound 8)", or ""
+  /// if none does. Generated CDR code does not check bounds when it reads, so a reader
+  /// from the network checks here first. Throws IdlError on a truncated or malformed payload.
+  std::string CheckBounds(const std::string& struct_name, const std::uint8_t* data, std::size_t size) const;
   std::string DecodeToYaml(const std::string& struct_name, const std::uint8_t* data, std::size_t size,
                            std::size_t max_items = 32) const;
 
