@@ -404,6 +404,31 @@ TEST(WalkingController, PlannerLostStopsWalkingAndAPlanClearsIt) {
   EXPECT_EQ(loop.not_ok, 0);
 }
 
+// A planner that answers every request without a usable plan ("no feasible plan") is alive,
+// not lost: the robot walks out every step it holds, then stands. Declaring it lost would
+// stop the robot on the first stone where two requests in a row find no plan (it did: 3
+// of 20 stepping-stone trials fell or missed a stone after such a stop and restart).
+TEST(WalkingController, PlannerThatAnswersWithoutAPlanIsNotLost) {
+  WalkingControllerOptions o = Loop::Options();
+  o.planner_timeout_s = 0.5;
+  Loop loop(o);
+  loop.RunUntil(1.0);
+  ASSERT_TRUE(loop.controller.SetPlan(StraightWalk(8, 0.2), loop.t));
+  loop.controller.SetWalkCommand(Eigen::Vector3d(0.3, 0, 0));
+  bool ever_lost = false;
+  loop.RunUntil(9.0, [&](double t) {
+    if (loop.controller.FootstepRequestNeeded(t)) {
+      loop.controller.MakeFootstepRequest(t);
+      loop.controller.PlannerAnswered();  // "no feasible plan"
+    }
+    ever_lost = ever_lost || loop.controller.planner_lost();
+  });
+  EXPECT_FALSE(ever_lost);
+  EXPECT_EQ(loop.controller.buffer().completed_steps(), 8) << "the held steps were not all walked";
+  EXPECT_EQ(loop.controller.buffer().PhaseAt(loop.t), GaitPhase::kStanding);
+  EXPECT_EQ(loop.not_ok, 0);
+}
+
 TEST(WalkingController, TickDoesNotAllocate) {
   Loop loop;
   loop.RunUntil(0.5);

@@ -175,6 +175,8 @@ class WalkingControllerComponent : public runtime::Component {
         logger()->error("a second writer publishes plans on {}: configuration error, its plans are refused", plan_sub_->topic());
       return refuse(g.why.reason);
     }
+    // The bound planner answered in order and in time, usable or not: it is alive.
+    planner_answers_.fetch_add(1, std::memory_order_release);
     if (p.status() != 0) {
       {
         std::lock_guard<std::mutex> lock(mailbox_mutex_);
@@ -395,6 +397,11 @@ class WalkingControllerComponent : public runtime::Component {
       controller_->RequestStop(t);
       walking_started_ = true;  // do not restart on the timer
     }
+    const std::uint64_t answers = planner_answers_.load(std::memory_order_acquire);
+    if (answers != answers_seen_) {
+      answers_seen_ = answers;
+      controller_->PlannerAnswered();
+    }
     // In the order they came: each is checked against the buffer as the one before left it.
     for (int i = 0; i < n_plans; ++i) {
       const PendingPlan& plan = plans[static_cast<std::size_t>(i)];
@@ -505,6 +512,7 @@ class WalkingControllerComponent : public runtime::Component {
   }
 
   void GatherLoopHealth() {
+    CountPlansRefusedOnTheWire();
     tick_p99_us_.store(tick_time_.QuantileUs(0.99));
     for (const auto& l : context().AllLoopStats()) {
       lateness_p99_us_.store(l.lateness_p99_us);
@@ -514,7 +522,26 @@ class WalkingControllerComponent : public runtime::Component {
     }
   }
 
+  // Plans the DDS layer refused before they reached OnPlan (a sequence over the IDL's
+  // bound of 8 steps) are refusals too: counted and said like the others.
+  void CountPlansRefusedOnTheWire() {
+    runtime::DdsParticipant* dds = context().dds();
+    if (dds == nullptr) return;
+    std::string why;
+    const std::uint64_t n = dds->samples_over_bound(runtime::MessageTraits<footfall::msg::FootstepPlan>::kDdsTypeName, &why);
+    if (n <= wire_refused_seen_) return;
+    const std::uint64_t fresh = n - wire_refused_seen_;
+    wire_refused_seen_ = n;
+    plans_refused_.fetch_add(fresh, std::memory_order_relaxed);
+    const std::string reason = "refused on arrival: " + why;
+    for (std::uint64_t k = 0; k < fresh; ++k) diagnostics().Reject("plan", reason);
+    logger()->warn("plan {} ({} so far)", reason, n);
+    std::lock_guard<std::mutex> lock(reason_mutex_);
+    last_refusal_ = reason;
+  }
+
   std::unique_ptr<WalkingController> controller_;
+  std::uint64_t wire_refused_seen_ = 0;  // health timer only
   runtime::LatencyHistogram tick_time_;
   std::atomic<double> tick_p99_us_{0.0}, lateness_p99_us_{0.0}, lateness_max_us_{0.0};
   std::atomic<std::uint64_t> loop_misses_{0};
@@ -546,6 +573,8 @@ class WalkingControllerComponent : public runtime::Component {
   std::atomic<double> state_time_{0.0};
   std::atomic<std::uint32_t> newest_request_{0};
   std::atomic<std::uint64_t> plans_refused_{0}, plans_ignored_{0}, planner_lost_count_{0};
+  std::atomic<std::uint64_t> planner_answers_{0};  // answers of the bound planner (DDS thread)
+  std::uint64_t answers_seen_ = 0;                 // control thread
   std::mutex reason_mutex_;
   std::string last_refusal_;
   std::string last_refusal_shown_;

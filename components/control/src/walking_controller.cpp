@@ -175,8 +175,9 @@ JointTargets WalkingController::Tick(const SensorInput& in, double t) {
   if (machine_.state() == WalkingState::kFault) return Hold(TickStatus::kFault);
   last_tick_time_ = t;
 
-  // The planner went quiet (or only sent what was refused): walk out the swinging step and
-  // stop in double support on footholds that were planned; stay lost until a plan is taken.
+  // The planner went quiet (no answer of any kind): walk out the swinging step and stop in
+  // double support on footholds that were planned; stay lost until a plan is taken. A
+  // planner that answers without a usable plan is alive: the held steps are walked out.
   // Once: truncating again on a later tick would drop the swinging step at its touchdown
   // tick, before Advance() lands it.
   if (!planner_lost_ && options_.planner_timeout_s > 0.0 && unanswered_since_ >= 0.0 &&
@@ -362,6 +363,8 @@ void WalkingController::CompensateSwingZmp(double t, int n) {
     lift[Index(s.side)] = s.pose;
   }
 }
+
+void WalkingController::PlannerAnswered() { unanswered_since_ = -1.0; }
 
 ChangeResult WalkingController::AfterChange(const ChangeResult& r, double t) {
   if (r) {

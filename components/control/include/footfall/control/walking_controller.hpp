@@ -35,6 +35,8 @@ struct WalkingControllerOptions {
   StateMachineOptions state_machine;
   /// Walking ends (stopping) when a footstep request has gone unanswered this long, s;
   /// 0 = never. The planner then counts as lost (planner_lost()) until a plan is accepted.
+  /// Any answer of the planner counts (PlannerAnswered()), "no feasible plan" included: a
+  /// planner that answers is alive, and the robot walks out the steps it holds.
   double planner_timeout_s = 1.0;
   /// A plan answering a request made before steps landed must agree with where they
   /// landed (the rest of the plan stands on them): position within this, m.
@@ -169,7 +171,11 @@ class WalkingController {
   const StepDataBuffer& buffer() const { return buffer_; }
   const WalkingControllerOptions& options() const { return options_; }
   const std::vector<std::string>& warnings() const { return stabiliser_.warnings(); }
-  /// No plan was accepted for planner_timeout_s after a request: walking stops after the
+  /// The planner answered the outstanding request, with a plan or without one ("no
+  /// feasible plan", or a plan refused for its content): it is alive, so the silence timer
+  /// of planner_timeout_s stops until the next request. Does not clear planner_lost().
+  void PlannerAnswered();
+  /// No answer came for planner_timeout_s after a request: walking stops after the
   /// swinging step (or does not start). Cleared by the next accepted plan.
   bool planner_lost() const { return planner_lost_; }
   /// The newest request made (0 before the first).
