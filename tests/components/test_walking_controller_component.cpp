@@ -411,6 +411,40 @@ TEST_F(WalkingControllerComponentTest, WalkCommandWithNanIsRefused) {
   for (const auto& q : requests_->messages) EXPECT_TRUE(std::isfinite(q->command().x())) << "request " << q->seq();
 }
 
+// A goal pose must be in the start frame and finite; a refused one is said, and walking
+// goes on in the held heading. A good one turns the commanded direction toward it.
+TEST_F(WalkingControllerComponentTest, GoalPoseIsCheckedThenSteersTheCommand) {
+  auto& goal_pub = g_.Pub<geometry_msgs::msg::PoseStamped>("/goal_pose", QosProfile::Latched());
+  geometry_msgs::msg::PoseStamped g;
+  g.header().frame_id("map");
+  g.pose().orientation().w(1.0);
+  g.pose().position().x(0.0);
+  g.pose().position().y(2.0);
+  g_.Publish(goal_pub, g);
+  g_.Spin();
+  EXPECT_TRUE(log_->Contains("goal pose refused: frame 'map' ('start' expected)")) << log_->All();
+  g.header().frame_id("start");
+  g.pose().position().y(kNaN);
+  g_.Publish(goal_pub, g);
+  g_.Spin();
+  EXPECT_TRUE(log_->Contains("goal pose refused: position is not finite")) << log_->All();
+  requests_->clear();
+  Run(400);
+  ASSERT_FALSE(requests_->empty());
+  EXPECT_NEAR(requests_->back().command().y(), 0.0, 1e-6) << "a refused goal steered the robot";
+  // 2 m to the left: the command turns left, by at most max_heading_error_rad (0.4).
+  g.pose().position().y(2.0);
+  g_.Publish(goal_pub, g);
+  g_.Spin();
+  EXPECT_TRUE(log_->Contains("goal (0.00, 2.00) m from the start: steering toward it")) << log_->All();
+  requests_->clear();
+  Run(400);
+  ASSERT_FALSE(requests_->empty());
+  const auto& c = requests_->back().command();
+  EXPECT_GT(c.y(), 0.05) << "the command did not turn toward the goal";
+  EXPECT_LE(std::atan2(c.y(), c.x()), 0.4 + 1e-6);
+}
+
 // A state in another frame, or one stamped before the last, is no tick to run: it is
 // answered with a hold of the last targets, counted and said.
 TEST_F(WalkingControllerComponentTest, RobotStateInWrongFrameOrFromThePastIsHeld) {

@@ -42,6 +42,29 @@ TEST(Scenarios, FlatGroundThreeMetresAtWalkingSpeed) {
   EXPECT_EQ(r.plans_failed, 0);
 }
 
+// Goals anywhere (issue 10): a point goal reaches the controller as a goal pose, and the
+// controller steers toward it; the planner turns the feet within its reachable yaw.
+double MeanYawOfLastSteps(const fs::ScenarioRunResult& r, int n) {
+  double sum = 0.0;
+  int k = 0;
+  for (auto it = r.touchdowns.rbegin(); it != r.touchdowns.rend() && k < n; ++it, ++k) sum += it->yaw;
+  return k > 0 ? sum / k : 0.0;
+}
+
+TEST(Scenarios, FlatGroundTurnsNinetyDegreesToAGoalOnItsLeft) {
+  const auto r = fs::RunScenario(Options("turn_flat"));
+  ASSERT_EQ(r.outcome, "success") << r.reason;
+  EXPECT_GT(MeanYawOfLastSteps(r, 2), 1.3) << "the feet did not turn toward the goal";
+  EXPECT_LT(r.sim_time_s, 20.0) << "a detour (a circle) instead of an arc to the goal";
+}
+
+TEST(Scenarios, StonesThatBendLeadToAGoalAheadAndToTheSide) {
+  const auto r = fs::RunScenario(Options("bend_stones"));
+  ASSERT_EQ(r.outcome, "success") << r.reason;
+  ExpectEveryStepOnTerrain(r);
+  EXPECT_GT(MeanYawOfLastSteps(r, 2), 0.4) << "the feet did not follow the bend";
+}
+
 TEST(Scenarios, SteppingStonesCrossedWithoutAMisstep) {
   const auto r = fs::RunScenario(Options("stepping_stones"));
   ASSERT_EQ(r.outcome, "success") << r.reason;

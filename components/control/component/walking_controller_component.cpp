@@ -118,6 +118,12 @@ class WalkingControllerComponent : public runtime::Component {
     walk_sub_ = create_subscription<footfall::msg::WalkCommand>(
         "/controller/walk", QosProfile::Reliable(1),
         [this](const std::shared_ptr<const footfall::msg::WalkCommand>& w) { OnWalk(*w); });
+    goal_tolerance_m_ = declare_parameter<double>("goal_tolerance_m", 0.1, {"a goal pose this near is reached: stop, m", 0.01, 5.0});
+    max_heading_error_rad_ = declare_parameter<double>(
+        "max_heading_error_rad", 0.4, {"steering toward a goal: the commanded direction turns at most this far from the base's heading, rad", 0.05, 1.6});
+    goal_sub_ = create_subscription<geometry_msgs::msg::PoseStamped>(
+        "/goal_pose", QosProfile::Latched(),
+        [this](const std::shared_ptr<const geometry_msgs::msg::PoseStamped>& g) { OnGoal(*g); });
   }
 
   const WalkingController& controller() const { return *controller_; }
@@ -260,6 +266,25 @@ class WalkingControllerComponent : public runtime::Component {
     return offset_s_;
   }
 
+  // A goal pose (Nav2's /goal_pose): where to walk, x-y in the robot's start frame ("start":
+  // x forward, y left of where the controller started). Walking then steers toward it.
+  void OnGoal(const geometry_msgs::msg::PoseStamped& g) {
+    const auto& p = g.pose().position();
+    std::string why;
+    if (g.header().frame_id() != "start") why = fmt::format("frame '{}' ('start' expected)", g.header().frame_id());
+    else if (!std::isfinite(p.x()) || !std::isfinite(p.y())) why = "position is not finite";
+    else if (std::hypot(p.x(), p.y()) > 1000.0) why = fmt::format("({:.1f}, {:.1f}) m is more than 1 km away", p.x(), p.y());
+    if (!why.empty()) {
+      diagnostics().Reject("goal", why);
+      logger()->warn("goal pose refused: {}", why);
+      return;
+    }
+    logger()->info("goal ({:.2f}, {:.2f}) m from the start: steering toward it", p.x(), p.y());
+    std::lock_guard<std::mutex> lock(mailbox_mutex_);
+    goal_start_ = Eigen::Vector2d(p.x(), p.y());
+    goal_set_ = true;
+  }
+
   void OnWalk(const footfall::msg::WalkCommand& w) {
     std::lock_guard<std::mutex> lock(mailbox_mutex_);
     if (w.stop()) {
@@ -325,11 +350,12 @@ class WalkingControllerComponent : public runtime::Component {
       walking_started_ = true;
       commanding_ = true;
     }
+    if (commanding_ && steering_ && ticks_ > 0) SteerTowardGoal(t, yaw);
     if (commanding_) {
       // The command is in the heading the robot had when it started (the course's
-      // direction), rotated into the base frame: a base that has yawed is steered back
-      // instead of walking off along its new "forward".
-      const double d = hold_heading_ ? heading_ - yaw : 0.0;
+      // direction), or toward the goal, rotated into the base frame: a base that has
+      // yawed is steered back instead of walking off along its new "forward".
+      const double d = hold_heading_ || steering_ ? WrapPi(heading_ - yaw) : 0.0;
       controller_->SetWalkCommand(Eigen::Vector3d(std::cos(d) * command_.x() - std::sin(d) * command_.y(),
                                                   std::sin(d) * command_.x() + std::cos(d) * command_.y(), command_.z()));
     }
@@ -342,7 +368,11 @@ class WalkingControllerComponent : public runtime::Component {
     const auto tick_start = std::chrono::steady_clock::now();
     const JointTargets out = controller_->Tick(in, t);  // validates the input itself (kBadInput)
     tick_time_.Record(std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - tick_start).count());
-    if (ticks_ == 0) start_x_ = controller_->signals().com.x();
+    if (ticks_ == 0) {
+      start_x_ = controller_->signals().com.x();
+      start_xy_ = controller_->signals().com.head<2>();
+      start_yaw_ = yaw;
+    }
     ++ticks_;
 
     auto cmd = command_pub_->Borrow();
@@ -384,6 +414,12 @@ class WalkingControllerComponent : public runtime::Component {
       walk = walk_command_set_;
       walk_command_set_ = false;
       walk_cmd = walk_command_;
+      if (goal_set_) {
+        goal_set_ = false;
+        steer_goal_ = goal_start_;
+        steering_ = true;
+        goal_reached_ = false;
+      }
     }
     if (walk) {
       if (!commanding_) heading_ = current_yaw_;
@@ -415,6 +451,29 @@ class WalkingControllerComponent : public runtime::Component {
       std::unique_lock<std::mutex> lock(reason_mutex_, std::try_to_lock);
       if (lock.owns_lock()) last_refusal_ = r.reason;
     }
+  }
+
+  static double WrapPi(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+
+  // Heads for the goal: the commanded direction points at it, turned at most
+  // max_heading_error_rad from the base's heading (a walker turns while it walks; the
+  // planner's yaw cost and reachable region do the rest, Sec. V). Within goal_tolerance_m
+  // it stops, once.
+  void SteerTowardGoal(double t, double yaw) {
+    const double c = std::cos(start_yaw_), sn = std::sin(start_yaw_);
+    const Eigen::Vector2d goal = start_xy_ + Eigen::Vector2d(c * steer_goal_.x() - sn * steer_goal_.y(), sn * steer_goal_.x() + c * steer_goal_.y());
+    const Eigen::Vector2d to = goal - controller_->signals().com.head<2>();
+    if (to.norm() < goal_tolerance_m_) {
+      if (!goal_reached_) {
+        goal_reached_ = true;
+        commanding_ = false;
+        controller_->SetWalkCommand(Eigen::Vector3d::Zero());
+        controller_->RequestStop(t);
+        logger()->info("goal reached at {:.2f} s ({:.2f} m away): stopping", t, to.norm());
+      }
+      return;
+    }
+    heading_ = yaw + std::clamp(WrapPi(std::atan2(to.y(), to.x()) - yaw), -max_heading_error_rad_, max_heading_error_rad_);
   }
 
   // One line when the planner is lost and one when it is back (control thread, rare).
@@ -590,6 +649,13 @@ class WalkingControllerComponent : public runtime::Component {
   double max_clock_offset_s_ = 0.05;
   bool on_sim_time_ = true;
   bool stop_requested_ = false, walk_command_set_ = false;
+  // The goal: written by OnGoal under mailbox_mutex_, taken by the control thread.
+  bool goal_set_ = false;
+  Eigen::Vector2d goal_start_ = Eigen::Vector2d::Zero();
+  // Control thread: the goal being walked to, in the start frame, and the start pose.
+  bool steering_ = false, goal_reached_ = false;
+  Eigen::Vector2d steer_goal_ = Eigen::Vector2d::Zero(), start_xy_ = Eigen::Vector2d::Zero();
+  double start_yaw_ = 0.0, goal_tolerance_m_ = 0.1, max_heading_error_rad_ = 0.4;
   Eigen::Vector3d walk_command_ = Eigen::Vector3d::Zero();
   std::shared_ptr<runtime::Publisher<footfall::msg::JointCommand>> command_pub_;
   std::shared_ptr<runtime::Publisher<footfall::msg::FootstepRequest>> request_pub_;
@@ -597,6 +663,7 @@ class WalkingControllerComponent : public runtime::Component {
   std::shared_ptr<runtime::Subscription<footfall::msg::RobotState>> state_sub_;
   std::shared_ptr<runtime::Subscription<footfall::msg::FootstepPlan>> plan_sub_;
   std::shared_ptr<runtime::Subscription<footfall::msg::WalkCommand>> walk_sub_;
+  std::shared_ptr<runtime::Subscription<geometry_msgs::msg::PoseStamped>> goal_sub_;
 };
 
 }  // namespace footfall::control

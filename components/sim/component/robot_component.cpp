@@ -75,6 +75,21 @@ RobotComponent::RobotComponent(const runtime::ComponentOptions& options) : Compo
   status_sub_ = create_subscription<ControllerStatus>(
       "/controller/status", QosProfile::Reliable(1),
       [this](const std::shared_ptr<const ControllerStatus>& s) { OnStatus(s); }, {runtime::Delivery::kInline});
+  // The scenario's task for the walking controller. A point goal goes out as a goal pose
+  // (latched, as Nav2's /goal_pose) in the robot's start frame: x forward, y left of the
+  // start, on the ground; a line goal ("walk past x") needs none: the controller walks on.
+  if (scenario.goal_y) {
+    goal_pub_ = create_publisher<geometry_msgs::msg::PoseStamped>("/goal_pose", QosProfile::Latched());
+    const double dx = scenario.goal_x - scenario.robot.x, dy = *scenario.goal_y - scenario.robot.y;
+    const double c = std::cos(scenario.robot.yaw), sn = std::sin(scenario.robot.yaw);
+    auto goal = std::make_shared<geometry_msgs::msg::PoseStamped>();
+    goal->header().frame_id("start");
+    goal->header().stamp(mc::ToTimeMsg(0.0));
+    Eigen::Isometry3d g = Eigen::Isometry3d::Identity();
+    g.translation() = Eigen::Vector3d(c * dx + sn * dy, -sn * dx + c * dy, 0.0);
+    goal->pose(mc::ToPoseMsg(g));
+    goal_pub_->Publish(std::shared_ptr<const geometry_msgs::msg::PoseStamped>(std::move(goal)));
+  }
   // In real time the robot drives simulated time, so its loop runs on the wall clock.
   runtime::RealtimeOptions rt;
   rt.sched_fifo = declare_parameter<bool>("sched_fifo", true);  // a warning, not an error, where refused

@@ -65,6 +65,7 @@ class RobotComponent : public runtime::Component {
   std::shared_ptr<runtime::Publisher<footfall::msg::RobotState>> state_pub_;
   std::shared_ptr<runtime::Publisher<footfall::msg::WorldState>> world_pub_;
   std::shared_ptr<runtime::Publisher<rosgraph_msgs::msg::Clock>> clock_pub_;
+  std::shared_ptr<runtime::Publisher<geometry_msgs::msg::PoseStamped>> goal_pub_;
   std::shared_ptr<runtime::Subscription<footfall::msg::JointCommand>> command_sub_;
   std::shared_ptr<runtime::Subscription<footfall::msg::ControllerStatus>> status_sub_;
 };
