@@ -11,6 +11,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev
   cyclonedds-dev cyclonedds-tools   # a second DDS vendor: proves the graph is inspectable
   iproute2                          # network namespaces for the two-host test
+  faketime                          # a host with a skewed clock, for the clock-offset test
 )
 
 missing=()

@@ -21,3 +21,9 @@ footfall_add_gtest(NAME test_system_one_graph_definition SOURCES test_one_graph_
 target_include_directories(test_system_one_graph_definition PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime/fixtures)
 add_dependencies(test_system_one_graph_definition footfall footfall-scenario footfall_sim_components footfall_mapping_components
                  footfall_planning_components footfall_control_components)
+
+# Clocks across hosts: a vision host whose clock runs 2 s ahead (libfaketime) is refused.
+footfall_add_gtest(NAME test_system_clock_offset SOURCES test_clock_offset.cpp LIBS footfall_runtime TIMEOUT 200)
+target_include_directories(test_system_clock_offset PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime/fixtures)
+add_dependencies(test_system_clock_offset footfall footfall_sim_components footfall_mapping_components
+                 footfall_planning_components footfall_control_components)

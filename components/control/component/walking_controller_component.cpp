@@ -160,9 +160,10 @@ class WalkingControllerComponent : public runtime::Component {
     if (!on_sim_time_) {
       const double off = ClockOffset();
       if (std::isfinite(off) && std::abs(off) > max_clock_offset_s_)
-        return refuse(fmt::format("the planner's clock is {:.3f} s off this host's (limit {:.3f} s): sync the two hosts "
+        // off = reception - source: negative when the planner's clock runs ahead.
+        return refuse(fmt::format("the planner's clock is {:.3f} s {} this host's (limit {:.3f} s): sync the two hosts "
                                   "(chrony or PTP, docs/running_graphs.md)",
-                                  off, max_clock_offset_s_));
+                                  std::abs(off), off < 0 ? "ahead of" : "behind", max_clock_offset_s_));
     }
     GateResult g;
     {
