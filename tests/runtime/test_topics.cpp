@@ -230,6 +230,43 @@ TEST(Topics, SampleOverItsIdlBoundFromAnotherParticipantIsRefusedOnArrival) {
   sender_ctx.Stop();
 }
 
+class OffThreadTalker : public fr::Component {
+ public:
+  explicit OffThreadTalker(const fr::ComponentOptions& o) : Component(o) {
+    pub = create_publisher<FootstepPlan>("/plans", fr::QosProfile::Reliable(100), 8, DdsSend::kOffThread);
+  }
+  std::shared_ptr<fr::Publisher<FootstepPlan>> pub;
+};
+
+// A publisher that sends off its thread (the robot's tick): other processes still get every
+// sample, in order; this process's subscribers get the pointer at once, as always.
+TEST(Topics, OffThreadDdsSendsReachAnotherParticipantInOrder) {
+  fr::ContextOptions o;
+  o.executor_threads = 2;
+  o.dds.domain_id = 79;  // a domain no other test uses
+  o.dds.udpv4 = false;
+  fr::Context sender_ctx(o), receiver_ctx(o);
+  OffThreadTalker talker(Named(&sender_ctx, "talker"));
+  Listener local(Named(&sender_ctx, "local"), fr::Delivery::kInline);
+  Listener remote(Named(&receiver_ctx, "remote"), fr::Delivery::kInline);
+  sender_ctx.Start();
+  receiver_ctx.Start();
+  ASSERT_TRUE(WaitFor([&] { return talker.pub->remote_readers() > 0; }, 10)) << "the two participants never matched";
+  ASSERT_TRUE(sender_ctx.GetTopic<FootstepPlan>("/plans").sends_off_thread());
+  for (std::uint32_t i = 0; i < 20; ++i) {
+    auto p = std::make_shared<FootstepPlan>();
+    p->request_seq(i);
+    talker.pub->Publish(std::shared_ptr<const FootstepPlan>(p));
+    EXPECT_EQ(local.Got().size(), i + 1) << "in-process delivery is still synchronous";
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));  // the ring holds 4: keep under it
+  }
+  ASSERT_TRUE(WaitFor([&] { return remote.Got().size() == 20; }, 10)) << remote.Got().size() << " of 20 arrived";
+  for (std::uint32_t i = 0; i < 20; ++i) EXPECT_EQ(remote.Got()[i]->request_seq(), i);
+  EXPECT_EQ(talker.pub->counters().sent_to_dds, 20u);
+  receiver_ctx.Stop();
+  sender_ctx.Stop();
+}
+
 TEST(MessageInfo, TwoPublishersInOneProcessAreToldApart) {
   fr::Context ctx(InProcess(0));
   fr::Component a(Named(&ctx, "a")), b(Named(&ctx, "b")), c(Named(&ctx, "c"));

@@ -22,7 +22,9 @@ namespace ft = footfall::test;
 
 namespace {
 
-constexpr int kDomain = 93;
+// One domain per test: CTest runs them side by side, and a skewed vision host must not
+// answer the other test's motion host.
+constexpr int kSkewedDomain = 93, kSyncedDomain = 94;
 const std::string kFootfall = FOOTFALL_BINARY_DIR "/bin/footfall";
 
 std::string Slurp(const std::string& path) {
@@ -59,6 +61,9 @@ class ClockOffset : public ::testing::Test {
     if (std::system("command -v faketime > /dev/null 2>&1") != 0)
       GTEST_SKIP() << "faketime (Debian package faketime) is not installed; skipped";
     dir_ = ft::TempDir("clock_offset");
+  }
+  // The default graph on wall time on `domain`, and a watcher of /controller/status there.
+  void Prepare(int domain) {
     std::string graph = Slurp(FOOTFALL_SOURCE_DIR "/launch_configs/default.yaml");
     auto replace = [&](const std::string& from, const std::string& to) {
       const auto at = graph.find(from);
@@ -66,10 +71,10 @@ class ClockOffset : public ::testing::Test {
       graph.replace(at, from.size(), to);
     };
     replace("- clock: {type: sim}", "- clock: {type: wall}");
-    replace("domain_id: 0", "domain_id: " + std::to_string(kDomain));
+    replace("domain_id: 0", "domain_id: " + std::to_string(domain));
     ft::WriteFile(dir_ + "/graph.yaml", graph);
     fr::ContextOptions o;
-    o.dds.domain_id = kDomain;
+    o.dds.domain_id = domain;
     ctx_ = std::make_unique<fr::Context>(o);
     fr::ComponentOptions co;
     co.context = ctx_.get();
@@ -86,7 +91,8 @@ class ClockOffset : public ::testing::Test {
   }
 
   // Both containers for about 10 s; the vision host's clock `skew` ahead ("" = none).
-  void Run(const std::string& skew) {
+  void Run(const std::string& skew, int domain) {
+    Prepare(domain);
     const std::vector<std::string> args = {"run", dir_ + "/graph.yaml", "--duration", "10", "scenario:=flat.yaml",
                                            "floor_policy:=steppable"};
     std::vector<std::string> motion = {kFootfall};
@@ -111,7 +117,7 @@ class ClockOffset : public ::testing::Test {
 };
 
 TEST_F(ClockOffset, PlannerHostTwoSecondsAheadIsRefusedWithTheOffsetAndTheRobotStands) {
-  Run("+2s");
+  Run("+2s", kSkewedDomain);
   const std::string motion = Slurp(dir_ + "/motion.log");
   EXPECT_NE(motion.find("the planner's clock is 2.0"), std::string::npos) << Logs();
   EXPECT_NE(motion.find("s ahead of this host's (limit 0.050 s): sync the two hosts"), std::string::npos) << Logs();
@@ -124,7 +130,7 @@ TEST_F(ClockOffset, PlannerHostTwoSecondsAheadIsRefusedWithTheOffsetAndTheRobotS
 }
 
 TEST_F(ClockOffset, SynchronisedHostsShowNoOffsetRefusal) {
-  Run("");
+  Run("", kSyncedDomain);
   EXPECT_EQ(Slurp(dir_ + "/motion.log").find("sync the two hosts"), std::string::npos) << Logs();
   const auto st = watcher_->status();
   ASSERT_TRUE(st != nullptr) << "no /controller/status reached this process" << Logs();

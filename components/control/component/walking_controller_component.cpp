@@ -97,9 +97,12 @@ class WalkingControllerComponent : public runtime::Component {
     diagnostics();  // on /diagnostics from the start
     status_every_ = std::max(1, static_cast<int>(std::lround(1.0 / (status_rate * o.preview.dt))));
 
-    command_pub_ = create_publisher<footfall::msg::JointCommand>("/robot/command", QosProfile::BestEffort(1), 8);
-    request_pub_ = create_publisher<footfall::msg::FootstepRequest>("/planning/request", QosProfile::Reliable(4), 8);
-    status_pub_ = create_publisher<footfall::msg::ControllerStatus>("/controller/status", QosProfile::Reliable(1), 8);
+    // Published from the control tick (the robot's real-time thread when free-running):
+    // other processes get them from the topics' sender threads, the tick never waits on DDS.
+    constexpr auto kOffThread = DdsSend::kOffThread;
+    command_pub_ = create_publisher<footfall::msg::JointCommand>("/robot/command", QosProfile::BestEffort(1), 8, kOffThread);
+    request_pub_ = create_publisher<footfall::msg::FootstepRequest>("/planning/request", QosProfile::Reliable(4), 8, kOffThread);
+    status_pub_ = create_publisher<footfall::msg::ControllerStatus>("/controller/status", QosProfile::Reliable(1), 8, kOffThread);
     state_sub_ = create_subscription<footfall::msg::RobotState>(
         "/robot/state", QosProfile::BestEffort(1),
         [this](const std::shared_ptr<const footfall::msg::RobotState>& s) { OnState(*s); }, {runtime::Delivery::kInline});

@@ -66,9 +66,11 @@ RobotComponent::RobotComponent(const runtime::ComponentOptions& options) : Compo
     throw std::invalid_argument("lock-step robot (realtime: false) needs `clock: {type: sim}` in the launch config");
 
   // The control loop's path: in-process, inline, pooled. DDS only if someone outside asks.
-  state_pub_ = create_publisher<RobotState>("/robot/state", QosProfile::BestEffort(1), 8);
-  world_pub_ = create_publisher<WorldState>("/sim/world", QosProfile::Reliable(1), 8);
-  clock_pub_ = create_publisher<rosgraph_msgs::msg::Clock>("/clock", QosProfile::BestEffort(1), 4);
+  // Other processes get these from the topics' sender threads: the physics tick (SCHED_FIFO
+  // when free-running) never serialises or waits on a network send (DdsSendQueue).
+  state_pub_ = create_publisher<RobotState>("/robot/state", QosProfile::BestEffort(1), 8, DdsSend::kOffThread);
+  world_pub_ = create_publisher<WorldState>("/sim/world", QosProfile::Reliable(1), 8, DdsSend::kOffThread);
+  clock_pub_ = create_publisher<rosgraph_msgs::msg::Clock>("/clock", QosProfile::BestEffort(1), 8, DdsSend::kOffThread);
   command_sub_ = create_subscription<JointCommand>(
       "/robot/command", QosProfile::BestEffort(1),
       [this](const std::shared_ptr<const JointCommand>& c) { OnCommand(c); }, {runtime::Delivery::kInline});

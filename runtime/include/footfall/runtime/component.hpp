@@ -72,13 +72,19 @@ class Component {
   /// The topic name after this component's remappings.
   std::string ResolveTopic(const std::string& topic) const;
 
+  /// How a publisher's samples reach other processes.
+  enum class DdsSend {
+    kOnPublishThread,  ///< Publish() serialises and sends (the default)
+    kOffThread,        ///< a sender thread of the topic's does: for real-time publishers
+  };
   template <class T>
   std::shared_ptr<Publisher<T>> create_publisher(const std::string& topic, QosProfile qos,
-                                                 std::size_t pool_size = 4) {
+                                                 std::size_t pool_size = 4,
+                                                 DdsSend dds_send = DdsSend::kOnPublishThread) {
     const std::string resolved = ResolveTopic(topic);
     qos = EffectiveQos(resolved, qos);
     auto& entry = context_->GetTopic<T>(resolved);
-    entry.EnsureWriter(qos);
+    entry.EnsureWriter(qos, dds_send == DdsSend::kOffThread);
     return std::make_shared<Publisher<T>>(&entry, qos, pool_size);
   }
 

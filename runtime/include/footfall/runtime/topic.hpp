@@ -42,6 +42,7 @@
 #include "footfall/runtime/callback_executor.hpp"
 #include "footfall/runtime/clock.hpp"
 #include "footfall/runtime/dds_participant.hpp"
+#include "footfall/runtime/dds_send_queue.hpp"
 #include "footfall/runtime/logger.hpp"
 #include "footfall/runtime/message_info.hpp"
 #include "footfall/runtime/message_pool.hpp"
@@ -252,16 +253,27 @@ class TopicEntry final : public TopicEntryBase {
 
   ~TopicEntry() override {
     reader_.reset();  // stop DDS callbacks before the list goes
+    send_queue_.reset();  // sends what is queued, before its writer goes
     writer_.reset();
   }
 
-  /// Creates the DataWriter on first call (cross-process topics only).
-  void EnsureWriter(const QosProfile& qos) {
+  /// Creates the DataWriter on first call (cross-process topics only). `send_off_thread`:
+  /// samples go to DDS from a sender thread of the topic's (DdsSendQueue), never from the
+  /// publisher's thread; once one publisher asks, the topic sends so for all.
+  void EnsureWriter(const QosProfile& qos, bool send_off_thread = false) {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (!qos.cross_process || dds_ == nullptr || writer_) return;
-    writer_ = dds_->CreateWriter(name(), dds_type_name(), &NewType, qos);
-    writer_raw_.store(writer_.get(), std::memory_order_release);
+    if (!qos.cross_process || dds_ == nullptr) return;
+    if (!writer_) {
+      writer_ = dds_->CreateWriter(name(), dds_type_name(), &NewType, qos);
+      writer_raw_.store(writer_.get(), std::memory_order_release);
+    }
+    if (send_off_thread && !send_queue_) {
+      send_queue_ = std::make_unique<DdsSendQueue>(writer_.get(), name());
+      queue_raw_.store(send_queue_.get(), std::memory_order_release);
+    }
   }
+  /// True when this topic's DDS sends run on its sender thread.
+  bool sends_off_thread() const { return queue_raw_.load(std::memory_order_acquire) != nullptr; }
 
   /// Creates the DataReader on first call (cross-process topics only).
   void EnsureReader(const QosProfile& qos) {
@@ -333,10 +345,13 @@ class TopicEntry final : public TopicEntryBase {
     // DataWriter's own history then serves readers in other processes that match later
     // (CameraInfo is published once, in the camera's constructor, before any mapper).
     if (w != nullptr && (keep_last || w->remote_readers() > 0)) {
-      if (w->Write(msg.get()))
+      if (DdsSendQueue* q = queue_raw_.load(std::memory_order_acquire)) {
+        q->Push(std::static_pointer_cast<const void>(msg));  // a full queue counts the drop
+      } else if (w->Write(msg.get())) {
         sent_.fetch_add(1, std::memory_order_relaxed);
-      else
+      } else {
         write_failures_.fetch_add(1, std::memory_order_relaxed);
+      }
     }
   }
 
@@ -353,6 +368,10 @@ class TopicEntry final : public TopicEntryBase {
   }
   TopicCounters counters() const override {
     TopicCounters c{published_.load(), sent_.load(), received_from_dds_.load(), write_failures_.load(), 0};
+    if (const DdsSendQueue* q = queue_raw_.load(std::memory_order_acquire)) {
+      c.sent_to_dds += q->sent();
+      c.dds_write_failures += q->failed() + q->dropped();  // dropped: the send queue was full
+    }
     for (const auto& s : *std::atomic_load(&subs_)) c.callback_exceptions += s->exceptions();
     return c;
   }
@@ -374,6 +393,8 @@ class TopicEntry final : public TopicEntryBase {
   std::atomic<int> info_subs_{0};   // subscriptions that take MessageInfo
   std::unique_ptr<DdsWriter> writer_;
   std::atomic<DdsWriter*> writer_raw_{nullptr};
+  std::unique_ptr<DdsSendQueue> send_queue_;
+  std::atomic<DdsSendQueue*> queue_raw_{nullptr};
   std::unique_ptr<DdsReader> reader_;
   std::atomic<std::uint64_t> published_{0}, sent_{0}, received_from_dds_{0}, write_failures_{0};
 };

@@ -1,0 +1,65 @@
+// Sends a topic's samples to its DdsWriter from a normal-priority thread of its own, so a
+// publisher on a real-time thread (the robot's 500 Hz tick, the controller it runs inline)
+// never waits on serialisation or a network send.
+//
+// Push() takes no lock and allocates nothing: a bounded ring of slots, each with a sequence
+// number (D. Vyukov's bounded queue), and a POSIX semaphore to wake the sender (sem_post
+// only enters the kernel when the sender sleeps, and never blocks). A full ring refuses the
+// newest sample and counts it: a send queue that backs up means the network is slower than
+// the loop, and the loop must not wait for it. The sender keeps a reference to each queued
+// sample, so a publisher's message pool must hold more than the ring (capacity 4; the
+// robot's and controller's pools hold 8).
+#pragma once
+
+#include <semaphore.h>
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace footfall::runtime {
+
+class DdsWriter;
+
+class DdsSendQueue {
+ public:
+  static constexpr std::size_t kCapacity = 4;
+
+  /// `writer` outlives the queue. `name` names the thread (the topic).
+  DdsSendQueue(DdsWriter* writer, const std::string& name);
+  /// Sends what is queued, then stops the thread.
+  ~DdsSendQueue();
+  DdsSendQueue(const DdsSendQueue&) = delete;
+  DdsSendQueue& operator=(const DdsSendQueue&) = delete;
+
+  /// Any thread, lock-free. False (and counted in dropped()) when the ring is full.
+  bool Push(std::shared_ptr<const void> sample);
+
+  std::uint64_t sent() const { return sent_.load(std::memory_order_relaxed); }
+  std::uint64_t failed() const { return failed_.load(std::memory_order_relaxed); }
+  std::uint64_t dropped() const { return dropped_.load(std::memory_order_relaxed); }
+  /// The sender thread's id (tests check sends happen there).
+  std::thread::id sender_thread() const { return thread_.get_id(); }
+
+ private:
+  struct Slot {
+    std::atomic<std::size_t> seq{0};
+    std::shared_ptr<const void> sample;
+  };
+  void Run();
+  bool PopInto(std::shared_ptr<const void>* out);
+
+  DdsWriter* writer_;
+  std::vector<Slot> slots_;
+  std::atomic<std::size_t> head_{0};  // next position to fill (producers)
+  std::size_t tail_ = 0;               // next position to send (the sender only)
+  sem_t items_;
+  std::atomic<bool> stop_{false};
+  std::atomic<std::uint64_t> sent_{0}, failed_{0}, dropped_{0};
+  std::thread thread_;
+};
+
+}  // namespace footfall::runtime

@@ -1,0 +1,82 @@
+#include "footfall/runtime/dds_send_queue.hpp"
+
+#include <pthread.h>
+
+#include <cerrno>
+
+#include "footfall/runtime/dds_participant.hpp"
+
+namespace footfall::runtime {
+
+DdsSendQueue::DdsSendQueue(DdsWriter* writer, const std::string& name) : writer_(writer), slots_(kCapacity) {
+  static_assert((kCapacity & (kCapacity - 1)) == 0, "capacity must be a power of two");
+  for (std::size_t i = 0; i < kCapacity; ++i) slots_[i].seq.store(i, std::memory_order_relaxed);
+  sem_init(&items_, 0, 0);
+  thread_ = std::thread([this, name] {
+    const std::string thread_name = ("tx" + name).substr(0, 15);
+    pthread_setname_np(pthread_self(), thread_name.c_str());
+    Run();
+  });
+}
+
+DdsSendQueue::~DdsSendQueue() {
+  stop_.store(true, std::memory_order_release);
+  sem_post(&items_);
+  if (thread_.joinable()) thread_.join();
+  sem_destroy(&items_);
+}
+
+bool DdsSendQueue::Push(std::shared_ptr<const void> sample) {
+  std::size_t pos = head_.load(std::memory_order_relaxed);
+  Slot* slot = nullptr;
+  for (;;) {
+    slot = &slots_[pos & (kCapacity - 1)];
+    const std::size_t seq = slot->seq.load(std::memory_order_acquire);
+    const auto dif = static_cast<std::intptr_t>(seq) - static_cast<std::intptr_t>(pos);
+    if (dif == 0) {
+      if (head_.compare_exchange_weak(pos, pos + 1, std::memory_order_relaxed)) break;
+    } else if (dif < 0) {
+      dropped_.fetch_add(1, std::memory_order_relaxed);  // full: the sender is behind
+      return false;
+    } else {
+      pos = head_.load(std::memory_order_relaxed);
+    }
+  }
+  slot->sample = std::move(sample);
+  slot->seq.store(pos + 1, std::memory_order_release);
+  sem_post(&items_);
+  return true;
+}
+
+bool DdsSendQueue::PopInto(std::shared_ptr<const void>* out) {
+  Slot& slot = slots_[tail_ & (kCapacity - 1)];
+  // A producer that reserved this slot may not have filled it yet (another one filled a
+  // later slot and posted first): it is between two instructions, so wait for it.
+  while (slot.seq.load(std::memory_order_acquire) != tail_ + 1) {
+    if (head_.load(std::memory_order_acquire) == tail_) return false;  // nothing reserved
+    std::this_thread::yield();
+  }
+  *out = std::move(slot.sample);
+  slot.sample.reset();
+  slot.seq.store(tail_ + kCapacity, std::memory_order_release);
+  ++tail_;
+  return true;
+}
+
+void DdsSendQueue::Run() {
+  for (;;) {
+    while (sem_wait(&items_) != 0 && errno == EINTR) {
+    }
+    std::shared_ptr<const void> sample;
+    while (PopInto(&sample)) {
+      if (writer_->Write(sample.get()))
+        sent_.fetch_add(1, std::memory_order_relaxed);
+      else
+        failed_.fetch_add(1, std::memory_order_relaxed);
+      sample.reset();  // a pooled message goes back to its pool here, off the publisher's thread
+    }
+    if (stop_.load(std::memory_order_acquire)) return;
+  }
+}
+
+}  // namespace footfall::runtime
