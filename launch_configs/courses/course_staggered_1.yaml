@@ -8,7 +8,7 @@
 #   speed_mps = 0.3  (commanded walking speed, m/s; allowed 0.1 .. 0.5)
 #   time_limit_s = 40  (time limit, s; allowed 10 .. 600)
 #   goal_radius_m = 0.3  (point goal radius around the goal platform's centre, m; allowed 0.1 .. 0.35)
-#   step_length_m = 0.27  (mean x distance between consecutive stones, m; allowed 0.22 .. 0.29)
+#   step_length_m = 0.27  (mean x distance between consecutive stones, m; allowed 0.22 .. 0.31)
 #   step_jitter_m = 0.02  (+- on each stone's x, m; allowed 0 .. 0.02)
 #   lateral_offset_m = 0.11  (stone centres at y = +-this, m; allowed 0.08 .. 0.14)
 #   lateral_jitter_m = 0.02  (+- on y, m; allowed 0 .. 0.03)

@@ -66,13 +66,13 @@ void ExpectCourseFrame(const Scenario& s, const std::string& family, std::uint64
   EXPECT_DOUBLE_EQ(s.goal_radius_m, 0.3);
   EXPECT_GT(s.goal_x, 2.9);  // about 3 m of terrain, then the goal platform
   EXPECT_LT(s.goal_x, 4.2);
-  EXPECT_NEAR(s.robot.speed, 0.3, 1e-12);
+  EXPECT_NEAR(s.robot.speed, family == "fast" ? 0.4 : 0.3, 1e-12);
   ExpectNoOverlap(s);
 }
 
 TEST(CourseFamilies, FamiliesAreListedMixedLast) {
   const std::vector<std::string> expected = {"staggered", "rotated_line", "touching", "sparse",
-                                             "kinked_beam", "moving", "mixed"};
+                                             "kinked_beam", "moving", "fast", "mixed"};
   EXPECT_EQ(CourseFamilyNames(), expected);
   EXPECT_EQ(CourseFileName("sparse", 7), "course_sparse_7.yaml");
 }
@@ -95,6 +95,19 @@ TEST(CourseFamilies, SameSeedSameFileTextAndTheFileLoads) {
   }
 }
 
+// `fast` is staggered spaced for 0.4 m/s: stones 0.31 m apart, commanded at 0.4 m/s; mixed
+// never draws it (its draws stay those of the six families measured before).
+TEST(CourseFamilies, FastIsStaggeredSpacedForPointFourMetresASecond) {
+  const Scenario s = GenerateCourse("fast", 3);
+  EXPECT_NEAR(s.robot.speed, 0.4, 1e-12);
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t k = 2; k + 1 < s.terrain.size(); ++k, ++n) sum += s.terrain[k].center.x() - s.terrain[k - 1].center.x();
+  ASSERT_GT(n, 5);
+  EXPECT_NEAR(sum / n, 0.31, 0.012);
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) EXPECT_NE(DrawMixed(seed).family, "fast") << seed;
+}
+
 TEST(CourseFamilies, UnknownFamilyListsTheFamilies) {
   try {
     GenerateCourse("lava", 1);
@@ -102,7 +115,7 @@ TEST(CourseFamilies, UnknownFamilyListsTheFamilies) {
   } catch (const std::invalid_argument& e) {
     EXPECT_EQ(std::string(e.what()),
               "unknown course family 'lava' (families: staggered, rotated_line, touching, sparse, kinked_beam, "
-              "moving, mixed)");
+              "moving, fast, mixed)");
   }
   EXPECT_THROW(CourseFileText("", 1), std::invalid_argument);
 }

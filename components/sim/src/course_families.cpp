@@ -211,13 +211,13 @@ bool Touch(const Tile& a, const Tile& b) {
 }  // namespace
 
 // --- staggered -----------------------------------------------------------------------
-Scenario GenerateStaggered(const StaggeredOptions& o, std::uint64_t seed) {
+Scenario GenerateStaggered(const StaggeredOptions& o, std::uint64_t seed, const char* family) {
   const char* T = "StaggeredOptions";
   CheckRanges(o, T);
   CheckOrder(T, "min_length_m", o.min_length_m, "max_length_m", o.max_length_m);
   CheckOrder(T, "min_width_m", o.min_width_m, "max_width_m", o.max_width_m);
   std::mt19937_64 rng = Rng(seed, 1);
-  CourseBuilder course("staggered", o.frame, seed);
+  CourseBuilder course(family, o.frame, seed);
   const double lo = o.mid_top_m - o.top_range_m, hi = o.mid_top_m + o.top_range_m;
   // tops[k]: stone k's top; tops of "stones" -1 and 0 are the start platform.
   std::vector<double> tops = {kPlatformTop, kPlatformTop};
@@ -568,7 +568,20 @@ struct Family {
   const char* summary;
   std::function<Scenario(std::uint64_t)> generate;
   std::function<std::string()> parameters;  // "#   name = value  (meaning)" lines
+  bool in_mixed = true;  // mixed draws from these (the first ones, in this order)
 };
+
+// `fast` (beyond the paper): the staggered family spaced for 0.4 m/s. The cadence is the
+// planner's (0.5 s single + 0.2 s double support), so 0.4 m/s takes 0.28 m a step; the
+// pelvis lags the feet at the end and some steps land short of the stone's centre, so the
+// stones are 0.31 m apart (+-1 cm; 0.30 gave 0.395 m/s), the robot commanded at 0.4 m/s.
+StaggeredOptions FastOptions() {
+  StaggeredOptions o;
+  o.frame.speed_mps = 0.4;
+  o.step_length_m = 0.31;
+  o.step_jitter_m = 0.01;
+  return o;
+}
 
 template <class Options>
 std::string ParameterLines(Options o) {
@@ -594,6 +607,10 @@ const std::vector<Family>& Families() {
        [](std::uint64_t s) { return GenerateKinkedBeam({}, s); }, [] { return ParameterLines(KinkedBeamOptions{}); }},
       {"moving", "regular stones, 1-2 pulled 4-8 cm during the swing onto them",
        [](std::uint64_t s) { return GenerateMovingStones({}, s); }, [] { return ParameterLines(MovingStoneOptions{}); }},
+      // Not in mixed: a speed test, and mixed's draws stay those measured before it came.
+      {"fast", "staggered stones 0.31 m apart, walked at 0.4 m/s",
+       [](std::uint64_t s) { return GenerateStaggered(FastOptions(), s, "fast"); },
+       [] { return ParameterLines(FastOptions()); }, false},
   };
   return families;
 }
@@ -625,8 +642,10 @@ const std::vector<std::string>& CourseFamilyNames() {
 MixedDraw DrawMixed(std::uint64_t seed) {
   std::mt19937_64 rng = Rng(seed, 7);
   const auto& f = Families();
+  int n = 0;
+  while (n < static_cast<int>(f.size()) && f[static_cast<std::size_t>(n)].in_mixed) ++n;
   MixedDraw d;
-  d.family = f[static_cast<std::size_t>(UniformInt(&rng, 0, static_cast<int>(f.size()) - 1))].name;
+  d.family = f[static_cast<std::size_t>(UniformInt(&rng, 0, n - 1))].name;
   d.seed = 100000 + seed;  // a stream of its own: mixed course k is not the family's course k
   return d;
 }

@@ -167,6 +167,7 @@ std::string ScenarioReportJson(const std::vector<ScenarioRunResult>& runs) {
                          {"reason", r.reason},
                          {"distance_m", r.distance_m},
                          {"mean_speed_mps", r.mean_speed_mps},
+                         {"speed_from_first_step_mps", r.speed_from_first_step_mps},
                          {"steps", r.steps},
                          {"replans", r.replans},
                          {"revisions_per_step", r.steps > 0 ? static_cast<double>(r.replans) / r.steps : 0.0},

@@ -369,6 +369,12 @@ ScenarioRunResult RunScenario(const ScenarioRunOptions& in_options) {
   r.boxes = sim.boxes();  // where the terrain ended up (a moved stone is drawn moved)
   r.touchdowns = robot->touchdowns().touchdowns();
   r.steps = robot->touchdowns().steps();
+  // From the first touchdown (the first stone) to the end: the walking speed, without the
+  // standing start (1.5 s) and the first step's acceleration.
+  if (!r.touchdowns.empty() && r.sim_time_s > r.touchdowns.front().time_s) {
+    const Touchdown& first = r.touchdowns.front();
+    r.speed_from_first_step_mps = (sim.truth().pelvis.translation().x() - first.sole.x()) / (r.sim_time_s - first.time_s);
+  }
   return r;
 }
 

@@ -72,6 +72,7 @@ struct ScenarioRunResult {
   double wall_time_s = 0;
   double distance_m = 0;        ///< pelvis x travelled
   double mean_speed_mps = 0;
+  double speed_from_first_step_mps = 0;  ///< pelvis x advance / time from the first touchdown to the end
   int steps = 0;
   int replans = 0;              ///< unsolicited plan revisions received
   int plans = 0, plans_failed = 0;

@@ -62,7 +62,7 @@ struct StaggeredOptions {
   template <class F>
   void Visit(F&& f) {
     frame.Visit(f);
-    f("step_length_m", step_length_m, 0.22, 0.29, "mean x distance between consecutive stones, m");
+    f("step_length_m", step_length_m, 0.22, 0.31, "mean x distance between consecutive stones, m");
     f("step_jitter_m", step_jitter_m, 0.0, 0.02, "+- on each stone's x, m");
     f("lateral_offset_m", lateral_offset_m, 0.08, 0.14, "stone centres at y = +-this, m");
     f("lateral_jitter_m", lateral_jitter_m, 0.0, 0.03, "+- on y, m");
@@ -244,7 +244,8 @@ struct MovingStoneOptions {
 
 /// One course of each family from a seed. @throws std::invalid_argument naming the option
 /// out of its range (ranges: each struct's Visit).
-Scenario GenerateStaggered(const StaggeredOptions& options, std::uint64_t seed);
+/// `family` names the course ("staggered"; "fast" for the 0.4 m/s spacing).
+Scenario GenerateStaggered(const StaggeredOptions& options, std::uint64_t seed, const char* family = "staggered");
 Scenario GenerateRotatedLine(const RotatedLineOptions& options, std::uint64_t seed);
 Scenario GenerateTouching(const TouchingOptions& options, std::uint64_t seed);
 Scenario GenerateSparse(const SparseOptions& options, std::uint64_t seed);
