@@ -277,12 +277,13 @@ TEST_F(TwoHostFaults, MotionHostRestartedUnderARunningVisionHostWalksTheCourseAg
   const auto reset_at = vision_log.find("clock reset");
   ASSERT_NE(reset_at, std::string::npos) << Logs();
   // Nothing of the old run refused the new one. Before, the VIO refused every new
-  // WorldState as older than the old run's ("before the previous one"), the planner every
-  // request as older than its oldest pose ("(oldest ...)") or its map ("after the
-  // request"), and the new robot waited until its clock passed the old run's. (A request
-  // refused because the VIO lags under load says "(newest ...)": not asserted, timing.)
+  // WorldState as older than the old run's (logged at the 1st, 101st, ... refusal), the
+  // planner every request as older than its oldest pose ("(oldest ...)") or its map ("after
+  // the request"), and the new robot waited until its clock passed the old run's. (One new
+  // WorldState may still come before the /clock reset and be refused; a request refused
+  // because the VIO lags under load says "(newest ...)": neither asserted, both timing.)
   const std::string after = vision_log.substr(reset_at);
-  EXPECT_EQ(after.find("before the previous one"), std::string::npos) << Logs();
+  EXPECT_EQ(after.find("(101 so far)"), std::string::npos) << Logs();
   EXPECT_EQ(after.find("(oldest"), std::string::npos) << Logs();
   EXPECT_EQ(after.find("after the request"), std::string::npos) << Logs();
 }
