@@ -19,7 +19,7 @@ if [ "$what" = generate ]; then
   "$tool" generate --family lava --seed 1 --out "$out/c" 2> "$out/err.txt"
   rc=$?
   [ $rc -eq 2 ] || fail "unknown family exited $rc, not 2"
-  grep -q "unknown course family 'lava' (families: staggered, rotated_line, touching, sparse, kinked_beam, moving, mixed)" \
+  grep -q "unknown course family 'lava' (families: staggered, rotated_line, touching, sparse, kinked_beam, moving, fast, mixed)" \
     "$out/err.txt" || fail "unknown family message: $(cat "$out/err.txt")"
   [ -e "$out/c" ] && fail "an unknown family wrote a folder"
   # A folder with a bad file is refused before anything runs (exit 2, file:line named).
