@@ -5,10 +5,12 @@
 #include <cerrno>
 
 #include "footfall/runtime/dds_participant.hpp"
+#include "footfall/runtime/logger.hpp"
 
 namespace footfall::runtime {
 
-DdsSendQueue::DdsSendQueue(DdsWriter* writer, const std::string& name) : writer_(writer), slots_(kCapacity) {
+DdsSendQueue::DdsSendQueue(DdsWriter* writer, const std::string& name)
+    : writer_(writer), name_(name), slots_(kCapacity) {
   static_assert((kCapacity & (kCapacity - 1)) == 0, "capacity must be a power of two");
   for (std::size_t i = 0; i < kCapacity; ++i) slots_[i].seq.store(i, std::memory_order_relaxed);
   sem_init(&items_, 0, 0);
@@ -64,6 +66,7 @@ bool DdsSendQueue::PopInto(std::shared_ptr<const void>* out) {
 }
 
 void DdsSendQueue::Run() {
+  std::uint64_t reported = 0;  // drops already logged: said here, never on the publisher's thread
   for (;;) {
     while (sem_wait(&items_) != 0 && errno == EINTR) {
     }
@@ -75,6 +78,11 @@ void DdsSendQueue::Run() {
         failed_.fetch_add(1, std::memory_order_relaxed);
       sample.reset();  // a pooled message goes back to its pool here, off the publisher's thread
     }
+    const std::uint64_t dropped = dropped_.load(std::memory_order_relaxed);
+    if (dropped > reported && (reported == 0 || dropped / 100 > reported / 100))
+      GetLogger("dds")->warn("{}: DDS send queue full, {} sample(s) not sent so far (the sender thread falls behind the publisher)",
+                             name_, dropped);
+    reported = dropped;
     if (stop_.load(std::memory_order_acquire)) return;
   }
 }

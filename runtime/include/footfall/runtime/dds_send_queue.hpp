@@ -53,6 +53,7 @@ class DdsSendQueue {
   bool PopInto(std::shared_ptr<const void>* out);
 
   DdsWriter* writer_;
+  std::string name_;
   std::vector<Slot> slots_;
   std::atomic<std::size_t> head_{0};  // next position to fill (producers)
   std::size_t tail_ = 0;               // next position to send (the sender only)
