@@ -12,6 +12,7 @@ PACKAGES=(
   cyclonedds-dev cyclonedds-tools   # a second DDS vendor: proves the graph is inspectable
   iproute2                          # network namespaces for the two-host test
   faketime                          # a host with a skewed clock, for the clock-offset test
+  libzstd-dev liblz4-dev            # bag chunk compression (optional at CMake time)
 )
 
 missing=()

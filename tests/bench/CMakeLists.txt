@@ -6,3 +6,7 @@ foreach(area runtime sim mapping planning control)
     include(${CMAKE_CURRENT_SOURCE_DIR}/bench_${area}.cmake)
   endif()
 endforeach()
+# MCAP bags need only the runtime (components/bag).
+if(FOOTFALL_WITH_RUNTIME)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/bench_bag.cmake)
+endif()
