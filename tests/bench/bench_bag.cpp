@@ -7,6 +7,12 @@
 // controller's and robot's 500 Hz topics (random doubles: state barely compresses) and
 // the rest. Each run writes `seconds` of it to a file in /tmp (page cache; the disk's own
 // speed is not measured) and is timed from the first Write to the end of Close.
+//
+// Then the same over DDS, end to end: a 500 Hz wall-clock loop (SCHED_FIFO when granted,
+// as the robot's) publishes RobotState while another thread publishes the 1 MiB depth
+// image at 30 Hz; the loop's lateness is measured without a recorder and with a
+// BagRecorder (zstd) recording both topics, in the same run, and the recorder's received
+// rate and drops are reported.
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -14,12 +20,17 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <thread>
 #include <string>
 #include <vector>
 
 #include "bench_report.hpp"
+#include "footfall/bag/bag_recorder.hpp"
 #include "footfall/bag/mcap_reader.hpp"
 #include "footfall/bag/mcap_writer.hpp"
+#include "footfall/runtime/component.hpp"
+#include "footfall/runtime/context.hpp"
+#include "footfall/runtime/periodic_loop.hpp"
 
 namespace fb = footfall::bag;
 using footfall::bench::NowUs;
@@ -84,6 +95,72 @@ struct Message {
   std::uint64_t t_ns;
   const std::vector<std::uint8_t>* data;
 };
+
+// The loop's lateness (us) for `seconds` of the 500 Hz loop and 30 Hz images on `domain`;
+// with `record`, a recorder takes both topics meanwhile (its final status in *status).
+std::vector<double> LoopLateness(int domain, double seconds, bool record, footfall::bag::BagRecorderStatus* status) {
+  namespace fr = footfall::runtime;
+  fr::ContextOptions co;
+  co.dds.domain_id = domain;
+  fr::Context ctx(co);
+  fr::ComponentOptions opts;
+  opts.context = &ctx;
+  opts.name = "traffic";
+  fr::Component node(opts);
+  auto state_pub = node.create_publisher<footfall::msg::RobotState>("/robot/state", fr::QosProfile::BestEffort(1));
+  auto image_pub = node.create_publisher<sensor_msgs::msg::Image>("/camera/depth/image_raw", fr::QosProfile::BestEffort(2));
+  ctx.Start();
+  std::unique_ptr<fb::BagRecorder> recorder;
+  const std::string path = fmt::format("/tmp/bench_bag_live_{}.mcap", getpid());
+  if (record) {
+    fb::BagRecorderOptions ro;
+    ro.dds.domain_id = domain;
+    recorder = std::make_unique<fb::BagRecorder>(path, ro);
+    const double t0 = NowUs();
+    while (recorder->status().topics.size() < 2 && NowUs() - t0 < 10e6)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    std::this_thread::sleep_for(std::chrono::seconds(1));  // readers matched
+  }
+  std::atomic<bool> stop{false};
+  std::thread camera([&] {
+    sensor_msgs::msg::Image img;
+    img.width(512);
+    img.height(512);
+    img.encoding("32FC1");
+    img.step(512 * 4);
+    img.data().assign(512 * 512 * 4, 0x3F);
+    while (!stop) {
+      image_pub->Publish(img);
+      std::this_thread::sleep_for(std::chrono::milliseconds(33));
+    }
+  });
+  fr::WallClock clock;
+  std::vector<double> lateness;
+  const int ticks = static_cast<int>(500 * seconds);
+  lateness.reserve(static_cast<std::size_t>(ticks) + 16);
+  std::atomic<int> n{0};
+  fr::RealtimeOptions rt;
+  rt.sched_fifo = true;
+  footfall::msg::RobotState state;
+  fr::PeriodicLoop loop(
+      "bench_bag_500hz", 2'000'000,
+      [&](const fr::TickInfo& info) {
+        if (n.load() < ticks) lateness.push_back(static_cast<double>(info.now.ns - info.deadline.ns) * 1e-3);
+        state_pub->Publish(state);
+        n++;
+      },
+      &clock, rt);
+  loop.Start();
+  while (n.load() < ticks) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  loop.Stop();
+  stop = true;
+  camera.join();
+  if (recorder) *status = recorder->Stop();
+  ctx.Stop();
+  ::unlink(path.c_str());
+  lateness.resize(static_cast<std::size_t>(ticks));
+  return lateness;
+}
 
 }  // namespace
 
@@ -166,5 +243,17 @@ int main(int argc, char** argv) {
                     mbps.size(), "median throughput / the graph's traffic rate (> 1: keeps up on one core)");
   }
   ::unlink(path.c_str());
+
+  const double live_s = args.quick ? 2.0 : 8.0;
+  fb::BagRecorderStatus st;
+  const auto without = LoopLateness(93, live_s, false, &st);
+  const auto with = LoopLateness(93, live_s, true, &st);
+  const std::string live = fmt::format("{:.0f} s: 500 Hz RobotState loop + 30 Hz 1 MiB images over DDS", live_s);
+  report.Add("loop_lateness_without_recorder", without, "us", live);
+  report.Add("loop_lateness_with_recorder", with, "us", live + ", a zstd BagRecorder on both topics");
+  report.AddValue("live_recorded_messages", static_cast<double>(st.messages) / live_s, "msgs/s", 1,
+                  fmt::format("received and written by the recorder, of 530 published ({} dropped in its queue)", st.dropped));
+  report.AddValue("live_recorded_rate", static_cast<double>(st.bytes) * 1e-6 / live_s, "MB/s", 1,
+                  "payload written by the recorder");
   return report.Finish(args);
 }
