@@ -306,7 +306,8 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, OnSignal);
   CLI::App app{"footfall: perceptive humanoid locomotion over uneven terrain, as a component graph over DDS"};
   app.require_subcommand(1);
-  app.footer("More: footfall scenario FILE [--trials N] [--report DIR] ... (see footfall scenario --help)");
+  app.footer("More: footfall scenario FILE [--trials N] [--report DIR] ... (see footfall scenario --help)\n"
+             "      footfall bag record|info|play|recover ... (MCAP bags; see footfall bag --help)");
 
   RunFlags rf;
   auto* run = app.add_subcommand("run", "run the containers of a launch config in this process");

@@ -69,8 +69,9 @@ std::string FormatBagInfo(const BagInfo& info) {
   std::string out;
   const double duration = info.messages ? static_cast<double>(info.end_ns - info.start_ns) * 1e-9 : 0.0;
   out += fmt::format("Files:             {}\n", info.path);
-  out += fmt::format("Bag size:          {:.1f} KiB ({} bytes)\n", static_cast<double>(info.file_bytes) / 1024.0,
-                     info.file_bytes);
+  const double kib = static_cast<double>(info.file_bytes) / 1024.0;
+  out += fmt::format("Bag size:          {} ({} bytes)\n",
+                     kib < 1024 ? fmt::format("{:.1f} KiB", kib) : fmt::format("{:.1f} MiB", kib / 1024.0), info.file_bytes);
   out += fmt::format("Storage id:        mcap (profile '{}', written by '{}')\n", info.profile, info.library);
   out += fmt::format("Duration:          {:.3f} s\n", duration);
   out += fmt::format("Start:             {:.9f}\n", static_cast<double>(info.start_ns) * 1e-9);

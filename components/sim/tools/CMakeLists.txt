@@ -5,7 +5,7 @@ target_link_libraries(footfall_scenario_runner
   PUBLIC footfall_runtime footfall_sim footfall_sim_components footfall_msg_conversion
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs)
 add_executable(footfall-scenario footfall_scenario.cpp)
-target_link_libraries(footfall-scenario PRIVATE footfall_scenario_runner CLI11::CLI11)
+target_link_libraries(footfall-scenario PRIVATE footfall_scenario_runner footfall_bag CLI11::CLI11)
 target_compile_definitions(footfall-scenario PRIVATE FOOTFALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Every family's components, so a run from the build tree finds them.
 foreach(lib footfall_mapping_components footfall_planning_components footfall_control_components)

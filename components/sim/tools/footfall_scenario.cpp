@@ -11,7 +11,9 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <thread>
 
+#include "footfall/bag/bag_recorder.hpp"
 #include "footfall/sim/course_families.hpp"
 #include "footfall/sim/scenario.hpp"
 #include "scenario_report.hpp"
@@ -78,6 +80,26 @@ std::string TrialLine(int i, const footfall::sim::ScenarioRunResult& r) {
 
 }  // namespace
 
+// The graph is built and its DDS writers announced, but simulated time has not started:
+// wait until the recorder has subscribed to what it found (no new topic for 0.5 s, at
+// most 5 s) and give its readers a moment to match, so the run is recorded from its start.
+void WaitForRecorder(footfall::bag::BagRecorder& recorder) {
+  const auto start = std::chrono::steady_clock::now();
+  std::size_t seen = 0;
+  auto stable_since = start;
+  while (std::chrono::steady_clock::now() - start < std::chrono::seconds(5)) {
+    const std::size_t n = recorder.status().topics.size();
+    if (n != seen) {
+      seen = n;
+      stable_since = std::chrono::steady_clock::now();
+    } else if (n > 0 && std::chrono::steady_clock::now() - stable_since > std::chrono::milliseconds(500)) {
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+}
+
 int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "generate") return Generate(argc - 1, argv + 1);
   CLI::App app{"footfall scenario: run a scenario (the whole graph in one process), judge it, report"};
@@ -107,6 +129,8 @@ int main(int argc, char** argv) {
   app.add_option("--param", params, "component.param=value, over the graph's (repeatable)");
   app.add_flag("--dds", o.dds, "keep DDS on, to watch the run with `footfall topic`");
   app.add_option("--domain", o.domain_id, "DDS domain with --dds")->check(CLI::Range(0, 232));
+  std::string record_path;
+  app.add_option("--record", record_path, "record every DDS topic of the runs into this MCAP file (implies --dds)");
   app.footer("Also: footfall scenario generate --family F --seed S --count N --out DIR (families: " + FamilyList() + ")");
   CLI11_PARSE(app, argc, argv);
   o.use_netns = !loopback;
@@ -131,7 +155,14 @@ int main(int argc, char** argv) {
   };
   std::vector<Course> courses;
   std::map<std::string, int> outcomes;
+  std::unique_ptr<footfall::bag::BagRecorder> recorder;
   try {
+    if (!record_path.empty()) {
+      o.dds = true;
+      footfall::bag::BagRecorderOptions ro;
+      ro.dds.domain_id = o.domain_id;
+      recorder = std::make_unique<footfall::bag::BagRecorder>(record_path, ro);
+    }
     const std::vector<std::string> files = ScenarioFiles(target);
     // Every file is checked before the first run, so a bad file costs no minutes.
     for (const auto& f : files) footfall::sim::LoadScenario(f);
@@ -152,6 +183,10 @@ int main(int argc, char** argv) {
             fmt::print("  the same graph by hand: {}\n", footfall::sim::FootfallRunCommand(o.graph_path, r.graph_args));
           if (o.two_host) fmt::print("  vision host: {}\n", r.vision_host_command);
           std::fflush(stdout);
+        };
+        if (recorder) o.on_setup = [setup = o.on_setup, &recorder](const footfall::sim::ScenarioRunResult& r) {
+          setup(r);
+          WaitForRecorder(*recorder);
         };
         runs.push_back(footfall::sim::RunScenario(o));
         o.dump_params_path.clear();
@@ -177,6 +212,11 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     fmt::print(stderr, "footfall scenario: {}\n", e.what());
     return 2;
+  }
+  if (recorder) {
+    const auto s = recorder->Stop();
+    fmt::print("recorded: {} messages on {} topics into {} ({} dropped){}\n", s.messages, s.topics.size(), record_path,
+               s.dropped, s.failed ? "; STOPPED: " + s.error : "");
   }
   const auto ok = std::count_if(runs.begin(), runs.end(), [](const auto& r) { return r.outcome == "success"; });
   if (folder) {
