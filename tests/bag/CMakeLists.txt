@@ -12,3 +12,4 @@ target_include_directories(test_bag_record_play PRIVATE ${PROJECT_SOURCE_DIR}/te
 add_dependencies(test_bag_record_play footfall-bag footfall)
 footfall_add_gtest(NAME test_bag_external_reader SOURCES test_external_reader.cpp
                    LIBS footfall_bag nlohmann_json::nlohmann_json TIMEOUT 300)
+target_include_directories(test_bag_external_reader PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime/fixtures)

@@ -1,7 +1,11 @@
 // Reads MCAP files with @mcap/core (Foxglove's reader, installed from npm by
 // test_external_reader.cpp) and prints what it found as JSON: channels, schemas, message
-// counts through the index and through a full stream read with every CRC checked.
+// counts through the index and through a full stream read with every CRC checked; and the
+// first message of each footfall/ channel decoded as Foxglove decodes it (its ros2idl
+// schema parsed by @foxglove/ros2idl-parser, the CDR read by @foxglove/rosmsg2-serialization).
 import { McapIndexedReader, McapStreamReader } from "@mcap/core";
+import { parseRos2idl } from "@foxglove/ros2idl-parser";
+import { MessageReader } from "@foxglove/rosmsg2-serialization";
 import { loadDecompressHandlers } from "@mcap/support";
 import { crc32 } from "@foxglove/crc";
 import { readFileSync } from "node:fs";
@@ -17,11 +21,18 @@ for (const path of process.argv.slice(2)) {
   // Indexed: footer, summary (its CRC checked), chunk indexes, message indexes.
   const reader = await McapIndexedReader.Initialize({ readable, decompressHandlers });
   const counts = {};
+  const decoded = {};
   let indexed = 0;
   let lastTime = -1n;
   let ordered = true;
   for await (const m of reader.readMessages({ validateCrcs: true })) {
     counts[m.channelId] = (counts[m.channelId] ?? 0) + 1;
+    const channel = reader.channelsById.get(m.channelId);
+    const schema = reader.schemasById.get(channel.schemaId);
+    if (schema && schema.name.startsWith("footfall/") && !(channel.topic in decoded)) {
+      const definitions = parseRos2idl(new TextDecoder().decode(schema.data));
+      decoded[channel.topic] = new MessageReader(definitions).readMessage(m.data);
+    }
     if (m.logTime < lastTime) ordered = false;
     lastTime = m.logTime;
     ++indexed;
@@ -48,6 +59,7 @@ for (const path of process.argv.slice(2)) {
       id: s.id, name: s.name, encoding: s.encoding, data: new TextDecoder().decode(s.data),
     })),
     counts,
+    decoded: JSON.parse(JSON.stringify(decoded, (k, v) => (typeof v === "bigint" ? Number(v) : v))),
     indexedMessages: indexed,
     orderedByLogTime: ordered,
     statisticsMessages: reader.statistics ? Number(reader.statistics.messageCount) : -1,

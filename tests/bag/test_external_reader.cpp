@@ -1,5 +1,6 @@
 // The bags are read by an MCAP reader nobody here wrote: @mcap/core from the npm registry
-// (with @mcap/support's zstd and lz4), installed into a scratch folder of the build tree.
+// (with @mcap/support's zstd and lz4), and Foxglove's own ros2idl parser and CDR reader for
+// the messages, installed into a scratch folder of the build tree.
 // Skipped, with the reason, when node or npm is missing or the registry cannot be reached.
 #include <gtest/gtest.h>
 
@@ -9,6 +10,7 @@
 #include <filesystem>
 
 #include "bag_test_files.hpp"
+#include "plan_fixture.hpp"
 #include "footfall/bag/crc32.hpp"
 #include "footfall/bag/mcap_reader.hpp"
 #include "footfall/bag/ros2_conventions.hpp"
@@ -44,11 +46,13 @@ std::string McapCoreFolder(std::string* why) {
   }
   const std::string dir = std::string(FOOTFALL_BINARY_DIR) + "/bag_npm";
   if (!std::filesystem::exists(dir + "/node_modules/@mcap/core/package.json") ||
-      !std::filesystem::exists(dir + "/node_modules/@mcap/support/package.json")) {
+      !std::filesystem::exists(dir + "/node_modules/@mcap/support/package.json") ||
+      !std::filesystem::exists(dir + "/node_modules/@foxglove/rosmsg2-serialization/package.json")) {
     std::filesystem::create_directories(dir);
     const std::string log = Shell("cd '" + dir + "' && (test -f package.json || npm init -y >/dev/null) && " +
                                     "timeout 240 npm install --no-audit --no-fund --loglevel=error " +
-                                    "@mcap/core@2 @mcap/support@1 @foxglove/crc 2>&1",
+                                    "@mcap/core@2 @mcap/support@1 @foxglove/crc @foxglove/ros2idl-parser " +
+                                    "@foxglove/rosmsg2-serialization 2>&1",
                                 &code);
     if (code != 0) {
       *why = "npm could not install @mcap/core (registry unreachable?): " + log.substr(0, 500);
@@ -88,8 +92,7 @@ TEST(ExternalReader, McapCoreReadsOurFilesAndTheirCrcs) {
     plan_schema = fb::Ros2IdlSchema(footfall::runtime::IdlSchema::BuiltIn(), type);
     const auto s = w.AddSchema(fb::RosTypeName(type), "ros2idl", plan_schema);
     const auto ch = w.AddChannel(s, "/planning/footsteps", "cdr");
-    footfall::msg::FootstepPlan plan;
-    plan.reason("external");
+    footfall::msg::FootstepPlan plan = footfall::test::MakePlan(42);
     footfall::msg::dds_::FootstepPlan_PubSubType t;
     eprosima::fastrtps::rtps::SerializedPayload_t payload(t.m_typeSize);
     ASSERT_TRUE(t.serialize(&plan, &payload));
@@ -140,4 +143,17 @@ TEST(ExternalReader, McapCoreReadsOurFilesAndTheirCrcs) {
       EXPECT_EQ(r.at("counts").at(std::to_string(id)).get<std::uint64_t>(), n) << "channel " << id;
   }
   EXPECT_EQ(json.at(plan_file).at("schemas").at(0).at("name"), "footfall/msg/FootstepPlan");
+  // Foxglove's decoder reads the plan's CDR with our schema: every field where it belongs.
+  const auto& decoded = json.at(plan_file).at("decoded").at("/planning/footsteps");
+  const auto want = footfall::test::MakePlan(42);
+  EXPECT_EQ(decoded.at("header").at("frame_id"), "stance_foot");
+  EXPECT_EQ(decoded.at("header").at("stamp").at("sec"), want.header().stamp().sec());
+  EXPECT_EQ(decoded.at("request_seq"), 42);
+  EXPECT_EQ(decoded.at("revision"), want.revision());
+  EXPECT_EQ(decoded.at("reason"), want.reason());
+  ASSERT_EQ(decoded.at("steps").size(), want.steps().size());
+  EXPECT_DOUBLE_EQ(decoded.at("steps").back().at("pose").at("position").at("x").get<double>(),
+                   want.steps().back().pose().position().x());
+  EXPECT_DOUBLE_EQ(decoded.at("steps").back().at("safety_score").get<double>(), want.steps().back().safety_score());
+  EXPECT_EQ(decoded.at("samples"), want.samples());
 }
