@@ -139,7 +139,14 @@ TEST(BagRecordPlay, RecordsALiveGraphAndPlaysTheSameBytesBack) {
     o.flush_period_s = 0.2;
     fb::BagRecorder recorder(path, o);
     ASSERT_TRUE(WaitFor([&] { return recorder.status().topics.size() == 2; }, 20));
-    std::this_thread::sleep_for(std::chrono::seconds(1));  // the readers match the writers
+    // The recorder's readers have matched the talker's writers.
+    ASSERT_TRUE(WaitFor(
+        [&] {
+          int matched = 0;
+          for (const auto& t : ctx.Topics()) matched += t.remote_readers > 0 && t.name.rfind("/test/", 0) == 0;
+          return matched == 2;
+        },
+        20));
     for (std::uint32_t i = 0; i < kPlans; ++i) {
       talker.plans->Publish(ft::MakePlan(i));
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -180,7 +187,7 @@ TEST(BagRecordPlay, RecordsALiveGraphAndPlaysTheSameBytesBack) {
   po.rate = 0;
   po.topics = {"/test/plans"};
   po.wait_for_readers_s = 20;
-  // Both readers must have matched: wait for the first, then give the second a moment.
+  po.readers_per_topic = 2;  // the component and the raw reader
   const auto played = fb::PlayBag(path, po);
   EXPECT_EQ(played.published, static_cast<std::uint64_t>(kPlans));
   ASSERT_TRUE(WaitFor([&] { return collector.Count() >= kPlans && raw.Count() >= kPlans; }, 20))
@@ -263,6 +270,44 @@ TEST(BagRecordPlay, ASigkilledRecordersFileIsReadPlayedAndRecovered) {
   ASSERT_FALSE(played.warnings.empty());
   ASSERT_TRUE(WaitFor([&] { return collector.Count() >= info.messages; }, 20)) << collector.Count();
   ctx2.Stop();
+}
+
+// A file size limit (ulimit -f) fails write() as a full disk does.
+TEST(BagRecordPlay, AFullDiskStopsTheRecorderWithAClearMessageAndAReadableFile) {
+  const std::string dir = ft::TempBagDir("full");
+  const std::string path = dir + "/full.mcap";
+  fr::Context ctx(OnDomain(66));
+  Talker talker(Named(&ctx, "talker"));
+  ctx.Start();
+  std::atomic<bool> stop{false};
+  std::thread pub([&] {
+    for (std::uint32_t i = 0; !stop; ++i) {
+      talker.plans->Publish(ft::MakePlan(i));
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  });
+  ft::ChildProcess rec({"/bin/sh", "-c",
+                        "ulimit -f 200 && exec " + kFootfall + " bag record /test/plans -o " + path +
+                            " --domain 66 --chunk-kib 8 --compression none"},
+                       dir + "/record.log");
+  const bool exited = rec.Wait(60);
+  stop = true;
+  pub.join();
+  ctx.Stop();
+  ASSERT_TRUE(exited) << rec.Output();
+  EXPECT_EQ(rec.exit_code(), 1) << rec.Output();
+  EXPECT_NE(rec.Output().find("STOPPED: cannot write"), std::string::npos) << rec.Output();
+  EXPECT_NE(rec.Output().find("File too large"), std::string::npos) << rec.Output();
+  struct stat st {};
+  ASSERT_EQ(::stat(path.c_str(), &st), 0);
+  EXPECT_LE(st.st_size, 200 * 1024);
+  // Readable: complete, with a summary (the failed chunk was cut off, freeing room).
+  fb::McapReader r(path);
+  ASSERT_TRUE(r.ReadSummary()) << r.summary_problem();
+  EXPECT_NO_THROW(r.VerifyIndexes());
+  const auto recorded = BagMessages(path, "/test/plans");
+  EXPECT_GT(recorded.size(), 50u);
+  EXPECT_EQ(r.statistics()->message_count, recorded.size());
 }
 
 TEST(BagRecordPlay, TheToolNamesTheRecordAndOffsetOfDamage) {

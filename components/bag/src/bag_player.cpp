@@ -68,7 +68,9 @@ BagPlayResult PlayBag(const std::string& path, const BagPlayerOptions& options, 
   while (std::chrono::duration<double>(std::chrono::steady_clock::now() - start_wait).count() <
          options.wait_for_readers_s) {
     if (stop && *stop) break;
-    const bool all = std::all_of(writers.begin(), writers.end(), [](const auto& w) { return w.second->remote_readers() > 0; });
+    const bool all = std::all_of(writers.begin(), writers.end(), [&](const auto& w) {
+      return w.second->remote_readers() >= options.readers_per_topic;
+    });
     if (all) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }

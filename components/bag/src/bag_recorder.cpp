@@ -126,7 +126,7 @@ void BagRecorder::WriteLoop() {
   for (;;) {
     {
       std::unique_lock<std::mutex> lock(queue_mutex_);
-      queue_cv_.wait_for(lock, std::chrono::milliseconds(50), [&] { return !queue_.empty() || stop_ || failed_; });
+      queue_cv_.wait_for(lock, std::chrono::milliseconds(50), [&] { return !queue_.empty() || stop_; });
       batch.swap(queue_);
       queue_bytes_ = 0;
     }

@@ -21,6 +21,7 @@ struct BagPlayerOptions {
   /// Before the first message, wait until every writer has a reader, at most this long
   /// (discovery takes a moment; messages sent before it would be lost).
   double wait_for_readers_s = 2.0;
+  int readers_per_topic = 1;           ///< how many readers each writer waits for
   /// After the last message, keep the writers this long, so reliable samples still in
   /// flight are delivered (and acknowledged) before the participant goes.
   double linger_s = 0.5;
