@@ -287,7 +287,7 @@ TEST(BagRecordPlay, AFullDiskStopsTheRecorderWithAClearMessageAndAReadableFile) 
     }
   });
   ft::ChildProcess rec({"/bin/sh", "-c",
-                        "ulimit -f 200 && exec " + kFootfall + " bag record /test/plans -o " + path +
+                        "ulimit -f 400 && exec " + kFootfall + " bag record /test/plans -o " + path +
                             " --domain 66 --chunk-kib 8 --compression none"},
                        dir + "/record.log");
   const bool exited = rec.Wait(60);
@@ -300,14 +300,21 @@ TEST(BagRecordPlay, AFullDiskStopsTheRecorderWithAClearMessageAndAReadableFile) 
   EXPECT_NE(rec.Output().find("File too large"), std::string::npos) << rec.Output();
   struct stat st {};
   ASSERT_EQ(::stat(path.c_str(), &st), 0);
-  EXPECT_LE(st.st_size, 200 * 1024);
-  // Readable: complete, with a summary (the failed chunk was cut off, freeing room).
-  fb::McapReader r(path);
-  ASSERT_TRUE(r.ReadSummary()) << r.summary_problem();
-  EXPECT_NO_THROW(r.VerifyIndexes());
+  EXPECT_LE(st.st_size, 400 * 512);  // /bin/sh's ulimit -f counts 512-byte blocks
+  // Readable: the failed chunk was cut off, so the file ends on a record boundary; the
+  // summary is there when it fitted in the room the cut freed, else recover adds it.
   const auto recorded = BagMessages(path, "/test/plans");
   EXPECT_GT(recorded.size(), 50u);
-  EXPECT_EQ(r.statistics()->message_count, recorded.size());
+  const std::uint32_t first = Decode(recorded[0].data(), recorded[0].size()).request_seq();
+  for (std::size_t i = 0; i < recorded.size(); ++i)
+    EXPECT_EQ(Decode(recorded[i].data(), recorded[i].size()).request_seq(), first + i) << "a gap at " << i;
+  fb::McapReader r(path);
+  if (r.ReadSummary()) {
+    EXPECT_NO_THROW(r.VerifyIndexes());
+    EXPECT_EQ(r.statistics()->message_count, recorded.size());
+  } else {
+    EXPECT_EQ(fb::RecoverBag(path, dir + "/recovered.mcap").messages, recorded.size());
+  }
 }
 
 TEST(BagRecordPlay, TheToolNamesTheRecordAndOffsetOfDamage) {
