@@ -8,6 +8,31 @@
 
 namespace footfall::mapping {
 
+void MarkSampleFootprint(const GridGeometry& g, float px, float py, float pz,
+                         const SampleFootprint& footprint, int rx, int ry, cv::Mat* mask) {
+  if (footprint.inv_focal_px <= 0.0f) return;
+  const float h = 0.5f * footprint.inv_focal_px * (Eigen::Vector3f(px, py, pz) - footprint.camera).norm();
+  if (!(h > 0.0f)) return;
+  // Cells whose centres are within h of the voxel in x and y (at most one ring here:
+  // h stays below one cell for the camera and resolutions in use).
+  const float inv_res = static_cast<float>(1.0 / g.resolution);
+  const float fx = (px - static_cast<float>(g.origin_x)) * inv_res - 0.5f;  // in cell units
+  const float fy = (py - static_cast<float>(g.origin_y)) * inv_res - 0.5f;
+  const float hc = std::min(h * inv_res, 1.5f);
+  const int ix0 = std::max(0, static_cast<int>(std::ceil(fx - hc)) - rx);
+  const int ix1 = std::min(mask->cols - 1, static_cast<int>(std::floor(fx + hc)) - rx);
+  const int iy0 = std::max(0, static_cast<int>(std::ceil(fy - hc)) - ry);
+  const int iy1 = std::min(mask->rows - 1, static_cast<int>(std::floor(fy + hc)) - ry);
+  for (int yy = iy0; yy <= iy1; ++yy)
+    for (int xx = ix0; xx <= ix1; ++xx) mask->at<std::uint8_t>(yy, xx) = 1;
+}
+
+int GapClosingKernelSize(const MapperOptions& o) {
+  // A k x k closing fills gaps of up to k - 1 cells (k odd).
+  const int gap_cells = static_cast<int>(std::round(o.region_gap_close_m / o.voxel_size_m));
+  return gap_cells > 0 ? (gap_cells + 1) | 1 : 1;
+}
+
 void RegionSplitter::Run(const VoxelCloud& cloud, const std::vector<PlaneSegment>& planes,
                          const std::vector<std::int16_t>& label,
                          const SampleFootprint& footprint, const MapperOptions& o,
@@ -34,15 +59,12 @@ void RegionSplitter::Run(const VoxelCloud& cloud, const std::vector<PlaneSegment
     y0[l] = std::min(y0[l], cy);
     y1[l] = std::max(y1[l], cy);
   }
-  // A k x k closing fills gaps of up to k - 1 cells (k odd).
-  const int gap_cells = static_cast<int>(std::round(o.region_gap_close_m / res));
-  const int k = gap_cells > 0 ? (gap_cells + 1) | 1 : 1;
+  const int k = GapClosingKernelSize(o);
   if (k != kernel_size_) {
     kernel_ = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k));
     kernel_size_ = k;
   }
   const int pad = k / 2 + 2;  // + 1 for the footprint ring
-  const float inv_res = static_cast<float>(1.0 / res);
   const double min_cells = o.min_region_area_m2 / (res * res);
   const double cos_tilt = std::cos(o.max_region_tilt_deg * M_PI / 180.0);
 
@@ -60,22 +82,8 @@ void RegionSplitter::Run(const VoxelCloud& cloud, const std::vector<PlaneSegment
       const int c = cloud.cell[i];
       const int cx = c % g.width - rx, cy = c / g.width - ry;
       mask_.at<std::uint8_t>(cy, cx) = 1;
-      if (footprint.inv_focal_px <= 0.0f) continue;
-      const float px = cloud.points.x[i], py = cloud.points.y[i];
-      const float h = 0.5f * footprint.inv_focal_px *
-                      (Eigen::Vector3f(px, py, cloud.points.z[i]) - footprint.camera).norm();
-      if (!(h > 0.0f)) continue;
-      // Cells whose centres are within h of the voxel in x and y (at most one ring here:
-      // h stays below one cell for the camera and resolutions in use).
-      const float fx = (px - static_cast<float>(g.origin_x)) * inv_res - 0.5f;  // in cell units
-      const float fy = (py - static_cast<float>(g.origin_y)) * inv_res - 0.5f;
-      const float hc = std::min(h * inv_res, 1.5f);
-      const int ix0 = std::max(0, static_cast<int>(std::ceil(fx - hc)) - rx);
-      const int ix1 = std::min(rw - 1, static_cast<int>(std::floor(fx + hc)) - rx);
-      const int iy0 = std::max(0, static_cast<int>(std::ceil(fy - hc)) - ry);
-      const int iy1 = std::min(rh - 1, static_cast<int>(std::floor(fy + hc)) - ry);
-      for (int yy = iy0; yy <= iy1; ++yy)
-        for (int xx = ix0; xx <= ix1; ++xx) mask_.at<std::uint8_t>(yy, xx) = 1;
+      MarkSampleFootprint(g, cloud.points.x[i], cloud.points.y[i], cloud.points.z[i], footprint, rx, ry,
+                          &mask_);
     }
     const cv::Mat* bin = &mask_;
     if (k > 1) {

@@ -52,6 +52,22 @@ void OutlineFromContour(const std::vector<cv::Point>& poly, std::vector<Eigen::V
 
 }  // namespace
 
+int LowestFloorPlane(const std::vector<PlaneSegment>& planes, const MapperOptions& o) {
+  const double xc = 0.5 * (o.roi.x_min + o.roi.x_max), yc = 0.5 * (o.roi.y_min + o.roi.y_max);
+  const double res = o.voxel_size_m;
+  double lowest = std::numeric_limits<double>::infinity();
+  int floor = -1;
+  for (std::size_t p = 0; p < planes.size(); ++p) {
+    if (planes[p].inliers * res * res < o.floor_min_area_m2) continue;
+    const double h = HeightAt(planes[p].plane, xc, yc);
+    if (h < lowest) {
+      lowest = h;
+      floor = static_cast<int>(p);
+    }
+  }
+  return floor;
+}
+
 void TerrainGridBuilder::Build(const VoxelCloud& cloud, const std::vector<PlaneSegment>& planes,
                                const std::vector<RegionCandidate>& candidates,
                                const MapperOptions& o, terrain::SteppableGeometry* geometry,
@@ -66,16 +82,7 @@ void TerrainGridBuilder::Build(const VoxelCloud& cloud, const std::vector<PlaneS
   // The forbidden floor (scenario: touching the floor is a failure).
   forbidden_.assign(nc, 0);
   if (o.floor_policy == FloorPolicy::kForbidLowest) {
-    const double xc = 0.5 * (o.roi.x_min + o.roi.x_max), yc = 0.5 * (o.roi.y_min + o.roi.y_max);
-    double lowest = std::numeric_limits<double>::infinity();
-    for (std::size_t p = 0; p < planes.size(); ++p) {
-      if (planes[p].inliers * res * res < o.floor_min_area_m2) continue;
-      const double h = HeightAt(planes[p].plane, xc, yc);
-      if (h < lowest) {
-        lowest = h;
-        stats->floor_plane = static_cast<int>(p);
-      }
-    }
+    stats->floor_plane = LowestFloorPlane(planes, o);
     for (std::size_t k = 0; k < nc; ++k)
       if (candidates[k].plane == stats->floor_plane) forbidden_[k] = 1;
   } else if (o.floor_policy == FloorPolicy::kForbidAtHeight) {

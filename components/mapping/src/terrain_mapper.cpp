@@ -9,6 +9,7 @@
 
 #include "footfall/mapping/crop.hpp"
 #include "footfall/mapping/depth_to_points.hpp"
+#include "footfall/mapping/empty_map.hpp"
 #include "footfall/mapping/octree_builder.hpp"
 #include "footfall/mapping/plane_segmenter.hpp"
 #include "footfall/mapping/region_splitter.hpp"
@@ -37,7 +38,26 @@ double NowUs() {
   return duration<double, std::micro>(steady_clock::now().time_since_epoch()).count();
 }
 
-std::string CheckPose(const Eigen::Isometry3d& T) {
+}  // namespace
+
+const char* ToString(MapperBackendKind kind) {
+  switch (kind) {
+    case MapperBackendKind::kNative: return "native";
+    case MapperBackendKind::kPcl: return "pcl";
+  }
+  return "unknown";
+}
+
+bool ParseMapperBackend(const std::string& name, MapperBackendKind* kind) {
+  for (MapperBackendKind k : {MapperBackendKind::kNative, MapperBackendKind::kPcl})
+    if (name == ToString(k)) {
+      *kind = k;
+      return true;
+    }
+  return false;
+}
+
+std::string CheckCameraPose(const Eigen::Isometry3d& T) {
   if (!T.matrix().allFinite()) return "base_T_optical is not finite";
   const Eigen::Matrix3d R = T.linear();
   const double err = (R.transpose() * R - Eigen::Matrix3d::Identity()).norm();
@@ -49,8 +69,6 @@ std::string CheckPose(const Eigen::Isometry3d& T) {
   }
   return "";
 }
-
-}  // namespace
 
 struct TerrainMapper::Impl {
   MapperOptions options;
@@ -90,6 +108,7 @@ void TerrainMapper::SetOptions(const MapperOptions& options) {
 }
 
 const MapperOptions& TerrainMapper::options() const { return impl_->options; }
+const PointSet& TerrainMapper::last_cloud() const { return impl_->points; }
 const octomap::OcTree& TerrainMapper::octree() const { return impl_->Tree().tree(); }
 bool TerrainMapper::WriteOctreeFile(const std::string& path) const {
   return impl_->Tree().WriteFile(path);
@@ -110,47 +129,31 @@ void TerrainMapper::Process(const DepthFrame& frame, const Eigen::Isometry3d& ba
   out->traversable_points.size = 0;
   m.traversable.size = 0;
   m.tree_current = false;
+  m.points.size = 0;
 
   // Every early exit leaves an empty geometry, an empty tree and the reason.
   auto finish_empty = [&](MapStatus status, const std::string& why) {
-    out->status = status;
-    out->empty_reason = why;
-    geo.empty = true;
-    geo.regions.clear();
-    geo.grid.Reset(o.roi.x_min, o.roi.y_min, o.voxel_size_m, 0, 0);
-    out->traversable_points.size = 0;
+    MakeEmpty(status, why, o, out);
     m.traversable.size = 0;
-    out->octomap_data.clear();  // an empty tree's stream has no bytes
     out->times.total_us = NowUs() - t_start;
   };
 
   const std::string frame_problem = frame.Check();
   if (!frame_problem.empty()) return finish_empty(MapStatus::kBadFrame, frame_problem);
-  const std::string pose_problem = CheckPose(base_T_optical);
+  const std::string pose_problem = CheckCameraPose(base_T_optical);
   if (!pose_problem.empty()) return finish_empty(MapStatus::kBadPose, pose_problem);
 
   double t = NowUs();
   out->counts.depth = DepthToPoints(frame, base_T_optical, o.min_depth_m, o.max_depth_m, &m.points);
   out->times.depth_to_points_us = NowUs() - t;
   const DepthConversionStats& ds = out->counts.depth;
-  if (ds.valid == 0) {
-    std::ostringstream s;
-    s << "no valid depth: " << ds.pixels << " pixels, " << ds.no_return
-      << " without a return (NaN/0/inf), " << ds.out_of_range << " outside [" << o.min_depth_m
-      << ", " << o.max_depth_m << "] m";
-    return finish_empty(MapStatus::kNoValidDepth, s.str());
-  }
+  if (ds.valid == 0) return finish_empty(MapStatus::kNoValidDepth, NoValidDepthReason(ds, o));
 
   t = NowUs();
   out->counts.cropped_points = CropToRegionOfInterest(m.points, o.roi, &m.cropped);
   out->times.crop_us = NowUs() - t;
-  if (m.cropped.size == 0) {
-    std::ostringstream s;
-    s << "no point inside the region of interest x [" << o.roi.x_min << ", " << o.roi.x_max
-      << "] y [" << o.roi.y_min << ", " << o.roi.y_max << "] z [" << o.roi.z_min << ", "
-      << o.roi.z_max << "] m (" << ds.valid << " valid points)";
-    return finish_empty(MapStatus::kNoPointsInRegion, s.str());
-  }
+  if (m.cropped.size == 0)
+    return finish_empty(MapStatus::kNoPointsInRegion, NoPointsInRegionReason(o, ds.valid));
 
   t = NowUs();
   m.downsampler.Run(m.cropped, o.roi, o.voxel_size_m, &m.voxels);
@@ -161,12 +164,7 @@ void TerrainMapper::Process(const DepthFrame& frame, const Eigen::Isometry3d& ba
   m.segmenter.Run(m.voxels, o, &m.planes, &m.labels);
   out->times.segmentation_us = NowUs() - t;
   out->counts.planes = static_cast<int>(m.planes.size());
-  if (m.planes.empty()) {
-    std::ostringstream s;
-    s << "no plane within " << o.plane_axis_angle_deg << " deg of level with at least "
-      << o.min_plane_area_m2 << " m^2 of inliers among " << m.voxels.points.size << " voxels";
-    return finish_empty(MapStatus::kNoPlanes, s.str());
-  }
+  if (m.planes.empty()) return finish_empty(MapStatus::kNoPlanes, NoPlanesReason(o, m.voxels.points.size));
 
   t = NowUs();
   RegionSplitStats split;
@@ -188,14 +186,8 @@ void TerrainMapper::Process(const DepthFrame& frame, const Eigen::Isometry3d& ba
   out->counts.rejected_narrow = gs.too_narrow;
   out->counts.forbidden = gs.forbidden;
   out->counts.traversable_points = m.traversable.size;
-  if (geo.regions.empty()) {
-    std::ostringstream s;
-    s << "no steppable region: " << m.planes.size() << " planes, " << split.components
-      << " pieces; dropped " << out->counts.rejected_small << " small, "
-      << split.too_tilted << " tilted, " << gs.too_narrow << " narrow, " << gs.forbidden
-      << " forbidden floor";
-    return finish_empty(MapStatus::kNoSteppableRegion, s.str());
-  }
+  if (geo.regions.empty())
+    return finish_empty(MapStatus::kNoSteppableRegion, NoSteppableRegionReason(out->counts, split.components));
 
   t = NowUs();
   if (o.build_octree)

@@ -38,6 +38,15 @@ struct SampleFootprint {
   float inv_focal_px = 0.0f;                         ///< 1 / fx; 0 = points mark their own cell only
 };
 
+/// Marks on `mask` (a window of g whose cell (0, 0) is grid cell (rx, ry)) the cells whose
+/// centres lie within half the sample footprint of the voxel at (px, py, pz) in x and y
+/// (nothing when footprint.inv_focal_px is 0). The voxel's own cell is the caller's.
+void MarkSampleFootprint(const GridGeometry& g, float px, float py, float pz,
+                         const SampleFootprint& footprint, int rx, int ry, cv::Mat* mask);
+
+/// The side k of the k x k closing that fills gaps up to region_gap_close_m (k odd, 1 = none).
+int GapClosingKernelSize(const MapperOptions& o);
+
 class RegionSplitter {
  public:
   /// Finally, pieces of different planes that touch or overlap and agree (normals within
@@ -53,10 +62,14 @@ class RegionSplitter {
            const std::vector<std::int16_t>& label, const SampleFootprint& footprint,
            const MapperOptions& o, std::vector<RegionCandidate>* out, RegionSplitStats* stats);
 
- private:
+  /// The final step of Run alone, for a pipeline that found its pieces another way (the
+  /// PCL backend's clusters): pieces that touch (share or 4-neighbour a cell) and agree
+  /// (normals within plane_axis_angle_deg, heights within plane_distance_m at both
+  /// centroids) become one; counts the joins in stats->merged.
   void MergeTouching(const GridGeometry& g, const MapperOptions& o,
                      std::vector<RegionCandidate>* cands, RegionSplitStats* stats);
 
+ private:
   std::vector<std::vector<std::int32_t>> plane_voxels_;
   std::vector<cv::Rect> bbox_;
   std::vector<int> comp_to_cand_;

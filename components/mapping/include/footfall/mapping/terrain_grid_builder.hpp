@@ -22,6 +22,10 @@ struct GridBuildStats {
   int floor_plane = -1;    ///< kForbidLowest: the plane taken for the floor, else -1
 };
 
+/// kForbidLowest's floor: the plane lowest at the roi's centre among those with at least
+/// floor_min_area_m2 of inliers (voxel_size_m cells), or -1.
+int LowestFloorPlane(const std::vector<PlaneSegment>& planes, const MapperOptions& o);
+
 class TerrainGridBuilder {
  public:
   /// Fills geometry->grid and geometry->regions from the candidates. Where two regions

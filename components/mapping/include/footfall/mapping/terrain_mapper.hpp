@@ -5,7 +5,8 @@
 //   -> RegionSplitter -> TerrainGridBuilder -> OctreeBuilder
 // A TerrainMapper keeps every buffer between frames; after the first frames of a given
 // size it does not grow them (small allocations remain: OpenCV scratch, region outlines).
-// One mapper per thread: Process is not thread-safe.
+// One mapper per thread: Process is not thread-safe. This is the `native` backend;
+// PclTerrainMapper (footfall_mapping_pcl) runs the same pipeline with PCL's stages.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -16,13 +17,10 @@
 
 #include "footfall/mapping/depth_conversion_stats.hpp"
 #include "footfall/mapping/depth_frame.hpp"
+#include "footfall/mapping/mapper_backend.hpp"
 #include "footfall/mapping/mapper_options.hpp"
 #include "footfall/mapping/point_set.hpp"
 #include "footfall/terrain/steppable_geometry.hpp"
-
-namespace octomap {
-class OcTree;
-}
 
 namespace footfall::mapping {
 
@@ -83,29 +81,28 @@ struct TerrainMap {
   MapCounts counts;
 };
 
-class TerrainMapper {
+class TerrainMapper : public MapperBackend {
  public:
   /// @throws std::invalid_argument naming the field when options.Validate() fails.
   explicit TerrainMapper(const MapperOptions& options = MapperOptions{});
-  ~TerrainMapper();
+  ~TerrainMapper() override;
   TerrainMapper(const TerrainMapper&) = delete;
   TerrainMapper& operator=(const TerrainMapper&) = delete;
 
   /// @throws std::invalid_argument as the constructor; the mapper keeps its old options then.
-  void SetOptions(const MapperOptions& options);
-  const MapperOptions& options() const;
+  void SetOptions(const MapperOptions& options) override;
+  const MapperOptions& options() const override;
+  MapperBackendKind kind() const override { return MapperBackendKind::kNative; }
 
-  /// Maps one frame. `base_T_optical` is the camera's optical frame (z forward, x right,
-  /// y down) in the levelled base frame at frame.stamp_s (see pose_interpolation.hpp).
-  /// Never throws on bad data: a bad frame or pose gives an empty map with a reason, never
-  /// the previous frame's map. Reuse `out` across frames to reuse its memory.
-  void Process(const DepthFrame& frame, const Eigen::Isometry3d& base_T_optical, TerrainMap* out);
+  /// See MapperBackend::Process.
+  void Process(const DepthFrame& frame, const Eigen::Isometry3d& base_T_optical, TerrainMap* out) override;
 
+  const PointSet& last_cloud() const override;
   /// The last frame's OcTree (empty after a bad frame), built from the traversable
   /// voxels on the first call after a frame (octomap_data does not need it).
-  const octomap::OcTree& octree() const;
+  const octomap::OcTree& octree() const override;
   /// Writes the last frame's OcTree as a .bt file; false if it cannot be written.
-  bool WriteOctreeFile(const std::string& path) const;
+  bool WriteOctreeFile(const std::string& path) const override;
 
  private:
   struct Impl;
