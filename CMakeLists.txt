@@ -49,7 +49,7 @@ if(FOOTFALL_WITH_SIM)
   find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs)
 endif()
 if(FOOTFALL_WITH_MAPPING)
-  find_package(PCL 1.13 REQUIRED COMPONENTS common filters sample_consensus segmentation search kdtree)
+  find_package(PCL 1.13 REQUIRED COMPONENTS common io filters sample_consensus segmentation search kdtree)
   find_package(octomap REQUIRED)
 endif()
 

@@ -1,6 +1,6 @@
 # footfall_mapping: the terrain mapper of paper Sec. IV (depth frame -> steppable geometry).
 # No middleware: Eigen, OpenCV (grid labelling, distance transform), OctoMap. PCL is used
-# only by the benchmark's reference pipeline (tests/bench/bench_mapping.cpp).
+# only by the `pcl` backend in pcl/ (its own library, footfall_mapping_pcl).
 if(NOT OpenCV_FOUND)
   find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc)
 endif()
@@ -12,6 +12,7 @@ add_library(footfall_mapping STATIC
   src/crop.cpp
   src/depth_frame.cpp
   src/depth_to_points.cpp
+  src/empty_map.cpp
   src/mapper_options.cpp
   src/octree_builder.cpp
   src/plane_segmenter.cpp
@@ -26,3 +27,4 @@ target_include_directories(footfall_mapping PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${OpenCV_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(footfall_mapping PUBLIC footfall_terrain Eigen3::Eigen
   opencv_core opencv_imgproc octomap octomath)
+add_subdirectory(pcl)
