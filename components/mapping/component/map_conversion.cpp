@@ -45,37 +45,6 @@ void MapToMsg(const TerrainMap& map, const Eigen::Isometry3d& base_pose, footfal
   msg->processing_time_us(map.times.total_us);
 }
 
-void PointsToMsg(const TerrainMap& map, sensor_msgs::msg::PointCloud2* msg) {
-  const auto& p = map.traversable_points;
-  msg->header().stamp(mc::ToTimeMsg(map.geometry.stamp_s));
-  msg->header().frame_id("base_level");
-  msg->height(1);
-  msg->width(static_cast<std::uint32_t>(p.size));
-  if (msg->fields().size() != 3) {
-    msg->fields().clear();
-    const char* names[3] = {"x", "y", "z"};
-    for (std::uint32_t k = 0; k < 3; ++k) {
-      sensor_msgs::msg::PointField f;
-      f.name(names[k]);
-      f.offset(4 * k);
-      f.datatype(7);  // FLOAT32
-      f.count(1);
-      msg->fields().push_back(f);
-    }
-  }
-  msg->is_bigendian(false);
-  msg->point_step(12);
-  msg->row_step(static_cast<std::uint32_t>(12 * p.size));
-  msg->is_dense(true);
-  msg->data().resize(12 * p.size);
-  auto* out = reinterpret_cast<float*>(msg->data().data());
-  for (std::size_t i = 0; i < p.size; ++i) {
-    out[3 * i] = p.x[i];
-    out[3 * i + 1] = p.y[i];
-    out[3 * i + 2] = p.z[i];
-  }
-}
-
 std::string GeometryFromMsg(const footfall::msg::TerrainMap& msg, terrain::SteppableGeometry* out) {
   const auto& grid = msg.grid();
   const std::size_t n = static_cast<std::size_t>(grid.width()) * grid.height();

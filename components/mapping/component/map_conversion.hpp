@@ -1,5 +1,5 @@
 // TerrainMap (core) <-> footfall::msg::TerrainMap (topic), both ways: the mapper publishes
-// with MapToMsg, the planner reads with GeometryFromMsg.
+// with MapToMsg, the planner reads with GeometryFromMsg. (The points: points_to_msg.hpp.)
 #pragma once
 
 #include <string>
@@ -11,9 +11,6 @@ namespace footfall::mapping {
 
 /// Fills `msg` from one frame's map. `base_pose` is the VIO pose of the base at the frame.
 void MapToMsg(const TerrainMap& map, const Eigen::Isometry3d& base_pose, footfall::msg::TerrainMap* msg);
-
-/// The traversable points as a PointCloud2 (x, y, z float32), frame "base_level".
-void PointsToMsg(const TerrainMap& map, sensor_msgs::msg::PointCloud2* msg);
 
 /// The steppable geometry in a TerrainMap message; "" or why it is malformed (layer
 /// sizes that disagree with width x height, a non-positive resolution, NaN planes, a

@@ -6,17 +6,23 @@
 // its reason: rejected.camera_info, rejected.vio_pose, rejected.vio_camera_pose,
 // rejected.image (answered with an empty map), rejected.image_dropped (no map: no CameraInfo
 // or VIO pose for it); counters maps, maps_empty, vio_pose_jumps.
+// Parameter `backend` picks the pipeline: `native` (TerrainMapper, the default) or `pcl`
+// (PclTerrainMapper: PCL's CropBox, VoxelGrid, SACSegmentation, EuclideanClusterExtraction);
+// both fill the same TerrainMap. `pcd_file` dumps one frame's levelled cloud as a .pcd.
 #include <fmt/format.h>
 
 #include <cmath>
 #include <algorithm>
 #include <type_traits>
 
+#include "footfall/mapping/pcl_cloud.hpp"
+#include "footfall/mapping/pcl_terrain_mapper.hpp"
 #include "footfall/mapping/pose_interpolation.hpp"
 #include "footfall/mapping/pose_jump_check.hpp"
 #include "footfall/msg_conversion/geometry.hpp"
 #include "footfall/runtime/component_registry.hpp"
 #include "map_conversion.hpp"
+#include "points_to_msg.hpp"
 
 namespace footfall::mapping {
 
@@ -29,6 +35,13 @@ class TerrainMapperComponent : public runtime::Component {
     const std::string preset = declare_parameter<std::string>(
         "preset", "default", {"starting values: 1 cm map, or the narrow path's 0.5 cm on a reduced region", {}, {},
                               {"default", "narrow_path"}});
+    const std::string backend = declare_parameter<std::string>(
+        "backend", "native",
+        {"the Sec. IV pipeline: native (the fast stages) or pcl (PCL's CropBox, VoxelGrid, SACSegmentation, "
+         "EuclideanClusterExtraction: the reference path)", {}, {}, {"native", "pcl"}});
+    MapperBackendKind kind = MapperBackendKind::kNative;
+    if (!ParseMapperBackend(backend, &kind))
+      throw std::invalid_argument(fmt::format("parameter 'backend': unknown backend '{}' (native or pcl)", backend));
     MapperOptions o = preset == "narrow_path" ? MapperOptions::NarrowPath() : MapperOptions{};
     // Every mapper option is a parameter of the same name (mapper_options.hpp documents them).
     VisitOptions(&o, [this](const char* name, auto& field) {
@@ -51,6 +64,9 @@ class TerrainMapperComponent : public runtime::Component {
     publish_points_ = declare_parameter<bool>("publish_points", true);
     bt_file_ = declare_parameter<std::string>("bt_file", "", {"write the OcTree here (octovis opens it); '' = never"});
     bt_every_ = declare_parameter<int>("bt_every_frames", 30, {"write bt_file every N frames", 1, 100000});
+    pcd_file_ = declare_parameter<std::string>(
+        "pcd_file", "", {"write one frame's levelled cloud (before the crop) here as a binary .pcd; '' = never"});
+    pcd_frame_ = declare_parameter<int>("pcd_frame", 1, {"the depth frame (counted from 1) pcd_file gets", 1, 100000000});
     camera_frame_ = declare_parameter<std::string>("camera_frame_id", "camera_depth_optical",
                                                    {"frame_id the depth image and CameraInfo must carry"});
     odom_frame_ = declare_parameter<std::string>("odom_frame_id", "vio_odom", {"frame_id both VIO poses must carry"});
@@ -61,7 +77,8 @@ class TerrainMapperComponent : public runtime::Component {
     max_image_age_s_ = declare_parameter<double>(
         "max_image_age_s", 0.25, {"a frame older than the newest VIO pose by more is stale, s", 0.001, 10.0});
     diagnostics();  // on /diagnostics from the start
-    mapper_ = std::make_unique<TerrainMapper>(o);
+    mapper_ = MakeMapperBackend(kind, o);
+    logger()->info("backend {}", ToString(mapper_->kind()));
 
     map_pub_ = create_publisher<footfall::msg::TerrainMap>("/terrain/map", QosProfile::Reliable(1), 4);
     points_pub_ = create_publisher<sensor_msgs::msg::PointCloud2>("/terrain/points", QosProfile::BestEffort(1), 4);
@@ -199,6 +216,7 @@ class TerrainMapperComponent : public runtime::Component {
     // the planner places with LevelledFrame(base_pose)); the pelvis frame itself pitches
     // and rolls a few degrees every step, which would tilt the map.
     mapper_->Process(frame, LevelledFrame(pelvis.pose).inverse() * camera.pose, &map_);
+    if (++frames_mapped_ == static_cast<std::uint64_t>(pcd_frame_) && !pcd_file_.empty()) DumpCloud();
     // The published sequence counts every map this component sends, good or empty, so
     // an empty map's number never repeats a good one's (the core counts only its frames).
     map_.frame_seq = ++map_seq_;
@@ -220,6 +238,14 @@ class TerrainMapperComponent : public runtime::Component {
     }
     if (!bt_file_.empty() && map_.frame_seq % static_cast<std::uint32_t>(bt_every_) == 0 && !mapper_->WriteOctreeFile(bt_file_))
       logger()->warn("cannot write '{}'", bt_file_);
+  }
+
+  // The frame's levelled cloud to pcd_file (once, on the pcd_frame-th frame).
+  void DumpCloud() {
+    if (const std::string why = SaveCloudPcd(mapper_->last_cloud(), pcd_file_); !why.empty())
+      logger()->warn("pcd_file: {}", why);
+    else
+      logger()->info("wrote frame {} ({} points) to '{}'", frames_mapped_, mapper_->last_cloud().size, pcd_file_);
   }
 
   // "" when the frame is in the camera's frame and readable (then depth_ holds it as float
@@ -271,7 +297,7 @@ class TerrainMapperComponent : public runtime::Component {
     if (n % every == 1 || every == 1) logger()->warn("{} ({} {} refusals so far)", reason, n, what);
   }
 
-  std::unique_ptr<TerrainMapper> mapper_;
+  std::unique_ptr<MapperBackend> mapper_;
   TerrainMap map_;
   CameraIntrinsics intrinsics_;
   bool has_info_ = false;
@@ -279,6 +305,9 @@ class TerrainMapperComponent : public runtime::Component {
   bool publish_points_ = true;
   std::string bt_file_;
   int bt_every_ = 30;
+  std::string pcd_file_;
+  int pcd_frame_ = 1;
+  std::uint64_t frames_mapped_ = 0;  // frames given to the mapper (pcd_frame counts these)
   PoseBuffer pelvis_poses_, camera_poses_;
   PoseJumpLimits jump_limits_;
   StampedPose last_pose_;
