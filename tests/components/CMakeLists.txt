@@ -15,7 +15,7 @@ footfall_add_gtest(NAME test_components
     test_robot_component.cpp
     test_depth_camera_component.cpp
     test_vio_component.cpp
-  LIBS footfall_runtime footfall_sim_components footfall_sim footfall_map_conversion footfall_msg_conversion
+  LIBS footfall_runtime footfall_sim_components footfall_sim footfall_map_conversion footfall_points_to_msg footfall_msg_conversion
   TIMEOUT 60
   LABELS components)
 # Loaded with LoadComponentLibrary at run time, so only an order dependency.

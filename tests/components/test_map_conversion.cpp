@@ -9,6 +9,7 @@
 
 #include "footfall/msg_conversion/geometry.hpp"
 #include "map_conversion.hpp"
+#include "points_to_msg.hpp"
 
 namespace footfall::mapping {
 namespace {

@@ -7,7 +7,10 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <limits>
+#include <sstream>
 
 #include "component_harness.hpp"
 #include "footfall/msg_conversion/geometry.hpp"
@@ -391,6 +394,64 @@ TEST_F(TerrainMapperComponentTest, StaleImageGivesEmptyMapWithReason) {
   const auto* m = Frame(Depth32(1.5, 1.0f));
   ASSERT_NE(m, nullptr);
   EXPECT_FALSE(m->empty()) << m->empty_reason();
+}
+
+// backend: pcl runs PCL's stages into the same TerrainMap; pcd_file gets the cloud of
+// the pcd_frame-th frame (here the 2nd), once.
+class TerrainMapperPclBackendTest : public TerrainMapperComponentTest {
+ protected:
+  std::map<std::string, runtime::ParameterValue> Params() const override {
+    return {{"publish_points", true}, {"backend", std::string("pcl")}, {"pcd_file", pcd_path_}, {"pcd_frame", std::int64_t{2}}};
+  }
+  void SetUp() override {
+    std::filesystem::remove(pcd_path_);
+    TerrainMapperComponentTest::SetUp();
+  }
+  void TearDown() override { std::filesystem::remove(pcd_path_); }
+  std::string pcd_path_ = (std::filesystem::temp_directory_path() / "footfall_terrain_mapper_test.pcd").string();
+};
+
+TEST_F(TerrainMapperPclBackendTest, PclBackendMapsTheFloorAndDumpsTheAskedFrameAsPcd) {
+  PublishInfo();
+  PublishPoses(1.0);
+  const auto* m = Frame(Depth32(1.0, 1.0f));
+  ASSERT_NE(m, nullptr);
+  ASSERT_FALSE(m->empty()) << m->empty_reason();
+  ASSERT_FALSE(m->regions().empty());
+  EXPECT_NEAR(-m->regions()[0].plane()[3] / m->regions()[0].plane()[2], -0.8, 0.02);
+  terrain::SteppableGeometry g;
+  EXPECT_EQ(mapping::GeometryFromMsg(*m, &g), "");
+  EXPECT_FALSE(std::filesystem::exists(pcd_path_)) << "frame 1 is not the asked one";
+  PublishPoses(1.1);
+  ASSERT_NE(Frame(Depth32(1.1, 1.0f)), nullptr);
+  ASSERT_TRUE(std::filesystem::exists(pcd_path_)) << log_->All();
+  std::ifstream in(pcd_path_, std::ios::binary);
+  std::stringstream head;
+  head << in.rdbuf();
+  // Every pixel of the 160 x 160 frame is valid: the cloud before the crop has them all.
+  EXPECT_NE(head.str().find("FIELDS x y z"), std::string::npos);
+  EXPECT_NE(head.str().find("POINTS 25600"), std::string::npos) << head.str().substr(0, 300);
+  EXPECT_NE(head.str().find("DATA binary"), std::string::npos);
+  // Once: frame 3 does not rewrite it.
+  std::filesystem::remove(pcd_path_);
+  PublishPoses(1.2);
+  ASSERT_NE(Frame(Depth32(1.2, 1.0f)), nullptr);
+  EXPECT_FALSE(std::filesystem::exists(pcd_path_));
+}
+
+TEST(TerrainMapperBackendParameter, UnknownBackendIsRefusedNamingTheChoices) {
+  runtime::Context ctx(LockStepOptions());
+  runtime::ComponentOptions o;
+  o.context = &ctx;
+  o.name = "terrain_mapper";
+  o.parameters.Set("backend", std::string("opencv"), "test");
+  try {
+    runtime::ComponentRegistry::Instance().Create("footfall::mapping::TerrainMapperComponent", o);
+    FAIL() << "backend 'opencv' accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("parameter 'backend' = 'opencv' is not one of: native, pcl"), std::string::npos)
+        << e.what();
+  }
 }
 
 class TerrainMapperLenientAgeTest : public TerrainMapperComponentTest {

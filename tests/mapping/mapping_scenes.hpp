@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "footfall/mapping/depth_frame.hpp"
+#include "footfall/mapping/mapper_options.hpp"
+#include "footfall/terrain/steppable_geometry.hpp"
 #include "footfall/sim/depth_camera.hpp"
 
 namespace footfall::mapping::scenes {
@@ -95,6 +97,51 @@ inline std::vector<sim::Box> RandomSteppingStones(std::uint64_t seed, int count 
 inline std::vector<sim::Box> NarrowBeam(double top_z = 0.1, double width = 0.3,
                                         double y_center = 0.0) {
   return {Floor(0.0, true), MakeBox("beam", {1.5, y_center, 0.5 * top_z}, {3.0, width, top_z})};
+}
+
+/// One of bench_mapping's frames: a seeded scene, rendered, and the camera pose.
+struct BenchmarkFrame {
+  std::vector<float> depth;
+  Eigen::Isometry3d base_T_optical;
+  std::vector<sim::Box> boxes;  ///< boxes[0] is the floor
+};
+
+/// bench_mapping's frames (and the backend cross-check's): frame i is a field of 8 seeded
+/// stones (seed 1000 + i) or the narrow beam, seen from a camera 1.2 to 1.5 m high pitched
+/// 45 to 55 deg, sensor noise seed 77 + i.
+inline std::vector<BenchmarkFrame> BenchmarkFrames(int n, bool narrow, sim::DepthCameraModel* model_out) {
+  sim::DepthCameraModel model;
+  sim::DepthCamera camera(model);
+  *model_out = camera.model();
+  std::vector<BenchmarkFrame> frames(n);
+  for (int i = 0; i < n; ++i) {
+    const double u = (i % 7) / 6.0, w = (i % 5) / 4.0;
+    frames[i].base_T_optical = CameraPose(1.2 + 0.3 * u, 0.1, 45.0 + 10.0 * w);
+    frames[i].boxes = narrow ? NarrowBeam(0.08 + 0.02 * w, 0.3, -0.05 + 0.1 * u)
+                             : RandomSteppingStones(1000 + i, 8);
+    camera.Reseed(77 + i);
+    camera.Render(frames[i].boxes, frames[i].base_T_optical, &frames[i].depth);
+  }
+  return frames;
+}
+
+/// True when the top face of `b` lies wholly inside the roi in x and y.
+inline bool TopInside(const sim::Box& b, const RegionOfInterest& roi) {
+  for (int cx : {-1, 1})
+    for (int cy : {-1, 1}) {
+      const Eigen::Vector3d c = b.pose * Eigen::Vector3d(0.5 * cx * b.size.x(), 0.5 * cy * b.size.y(), 0);
+      if (!(c.x() > roi.x_min && c.x() < roi.x_max && c.y() > roi.y_min && c.y() < roi.y_max)) return false;
+    }
+  return true;
+}
+
+/// The index of the first region whose centroid is within `tol` of the centre of b's top
+/// in x, y and z, or -1: "the stone was found".
+inline int RegionOfStone(const sim::Box& b, const std::vector<terrain::PlanarRegion>& regions, double tol = 0.02) {
+  const Eigen::Vector3d top = b.pose.translation() + Eigen::Vector3d(0, 0, 0.5 * b.size.z());
+  for (std::size_t k = 0; k < regions.size(); ++k)
+    if ((regions[k].centroid - top).cwiseAbs().maxCoeff() < tol) return static_cast<int>(k);
+  return -1;
 }
 
 }  // namespace footfall::mapping::scenes

@@ -1,0 +1,248 @@
+// The `pcl` backend (PclTerrainMapper: PCL's own stages) against the `native` one
+// (TerrainMapper) on bench_mapping's frames: the PCL path is the oracle of the fast one.
+// Both must find the same stones, one region each, with outlines and heights that agree
+// within the tolerances below; bad input must give the same status and reason; a stage
+// can be replaced by any PCL filter.
+#include "footfall/mapping/pcl_terrain_mapper.hpp"
+
+#include <gtest/gtest.h>
+#include <pcl/filters/passthrough.h>
+#include <pcl/point_types.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "mapping_scenes.hpp"
+
+namespace footfall::mapping {
+namespace {
+
+// How far the outline `a` strays from the outline `b`: the largest distance from a vertex
+// of a to the nearest edge of b, m.
+double OneSidedOutlineDistance(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b) {
+  double worst = 0.0;
+  for (const Eigen::Vector2d& p : a) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      const Eigen::Vector2d& u = b[i];
+      const Eigen::Vector2d& v = b[(i + 1) % b.size()];
+      const Eigen::Vector2d e = v - u;
+      const double t = e.squaredNorm() > 0 ? std::clamp((p - u).dot(e) / e.squaredNorm(), 0.0, 1.0) : 0.0;
+      best = std::min(best, (u + t * e - p).norm());
+    }
+    worst = std::max(worst, best);
+  }
+  return worst;
+}
+
+// Symmetric: the Hausdorff distance of the two outlines, taken at their vertices.
+double OutlineDistance(const terrain::PlanarRegion& a, const terrain::PlanarRegion& b) {
+  return std::max(OneSidedOutlineDistance(a.boundary, b.boundary), OneSidedOutlineDistance(b.boundary, a.boundary));
+}
+
+// The stated tolerances of the cross-check (docs/mapping.md): outlines within 2 cm (two
+// cells at 1 cm: the backends' voxel grids are aligned differently in z, so a voxel at a
+// stone's edge can fall on either side), heights at the centroid within 5 mm, areas
+// within 10 %.
+constexpr double kOutlineTolM = 0.02;
+constexpr double kHeightTolM = 0.005;
+constexpr double kAreaTolRel = 0.10;
+
+MapperOptions BenchOptions() {
+  MapperOptions o;
+  o.floor_policy = FloorPolicy::kForbidAtHeight;  // as bench_mapping's 1 cm rows
+  return o;
+}
+
+TEST(PclBackend, FindsTheSameStonesAsNativeWithOutlinesWithinTolerance) {
+  sim::DepthCameraModel model;
+  const std::vector<scenes::BenchmarkFrame> frames = scenes::BenchmarkFrames(12, false, &model);
+  const MapperOptions o = BenchOptions();
+  TerrainMapper native(o);
+  PclTerrainMapper pcl(o);
+  TerrainMap a, b;
+  int stones = 0, found = 0, regions = 0;
+  double worst_outline = 0.0;
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    SCOPED_TRACE("frame " + std::to_string(f));
+    native.Process(scenes::FrameOf(frames[f].depth, model), frames[f].base_T_optical, &a);
+    pcl.Process(scenes::FrameOf(frames[f].depth, model), frames[f].base_T_optical, &b);
+    ASSERT_EQ(a.status, MapStatus::kOk) << a.empty_reason;
+    ASSERT_EQ(b.status, MapStatus::kOk) << b.empty_reason;
+    // Same stones found: a stone has a region in one map iff it has one in the other.
+    for (std::size_t s = 1; s < frames[f].boxes.size(); ++s) {
+      const sim::Box& box = frames[f].boxes[s];
+      if (!scenes::TopInside(box, o.roi)) continue;
+      ++stones;
+      const int ra = scenes::RegionOfStone(box, a.geometry.regions);
+      const int rb = scenes::RegionOfStone(box, b.geometry.regions);
+      EXPECT_EQ(ra >= 0, rb >= 0) << "stone " << box.name << ": native " << ra << ", pcl " << rb;
+      found += ra >= 0 && rb >= 0;
+    }
+    // Same regions: each region of one map has one of the other at its centroid, with the
+    // same outline, height and area within the tolerances.
+    EXPECT_EQ(a.geometry.regions.size(), b.geometry.regions.size());
+    for (const terrain::PlanarRegion& ra : a.geometry.regions) {
+      const terrain::PlanarRegion* match = nullptr;
+      for (const terrain::PlanarRegion& rb : b.geometry.regions)
+        if ((rb.centroid - ra.centroid).head<2>().norm() < 0.02) match = &rb;
+      ASSERT_NE(match, nullptr) << "native region at (" << ra.centroid.transpose() << ") has no pcl region";
+      ++regions;
+      // The truth beside a disagreement: the stone (if any) under the region.
+      std::string truth = "no stone under it";
+      for (const sim::Box& box : frames[f].boxes)
+        if (box.name != "floor" && scenes::RegionOfStone(box, {ra}) == 0)
+          truth = box.name + " of " + std::to_string(box.size.x() * box.size.y()) + " m^2";
+      SCOPED_TRACE("native region " + std::to_string(ra.area) + " m^2, pcl " + std::to_string(match->area) +
+                   " m^2; " + truth);
+      const double d = OutlineDistance(ra, *match);
+      worst_outline = std::max(worst_outline, d);
+      EXPECT_LE(d, kOutlineTolM) << "region at (" << ra.centroid.transpose() << ")";
+      EXPECT_NEAR(match->HeightAt(ra.centroid.x(), ra.centroid.y()), ra.HeightAt(ra.centroid.x(), ra.centroid.y()),
+                  kHeightTolM);
+      EXPECT_NEAR(match->area, ra.area, kAreaTolRel * ra.area);
+    }
+  }
+  // The check compared something: most stones of these fields are wholly in view.
+  EXPECT_GE(stones, 60);
+  EXPECT_GE(found, stones * 95 / 100);
+  EXPECT_GE(regions, found);
+  RecordProperty("stones", stones);
+  RecordProperty("worst_outline_mm", static_cast<int>(std::lround(worst_outline * 1000)));
+  std::printf("cross-check: %d stones, %d found by both, %d regions compared, worst outline distance %.1f mm\n",
+              stones, found, regions, worst_outline * 1000);
+}
+
+TEST(PclBackend, NarrowBeamAtHalfACentimetreAgreesWithNative) {
+  sim::DepthCameraModel model;
+  const std::vector<scenes::BenchmarkFrame> frames = scenes::BenchmarkFrames(3, true, &model);
+  MapperOptions o = MapperOptions::NarrowPath();
+  o.floor_policy = FloorPolicy::kForbidAtHeight;
+  TerrainMapper native(o);
+  PclTerrainMapper pcl(o);
+  TerrainMap a, b;
+  for (const auto& f : frames) {
+    native.Process(scenes::FrameOf(f.depth, model), f.base_T_optical, &a);
+    pcl.Process(scenes::FrameOf(f.depth, model), f.base_T_optical, &b);
+    ASSERT_EQ(a.geometry.regions.size(), 1u) << a.empty_reason;
+    ASSERT_EQ(b.geometry.regions.size(), 1u) << b.empty_reason;
+    EXPECT_LE(OutlineDistance(a.geometry.regions[0], b.geometry.regions[0]), kOutlineTolM);
+  }
+}
+
+TEST(PclBackend, BadInputGivesTheSameStatusAndReasonAsNative) {
+  sim::DepthCameraModel model;
+  sim::DepthCamera camera(model);
+  std::vector<float> depth;
+  const Eigen::Isometry3d cam = scenes::CameraPose();
+  camera.Render(scenes::RandomSteppingStones(5, 4), cam, &depth);
+  std::vector<float> nan(depth.size(), std::numeric_limits<float>::quiet_NaN());
+  std::vector<float> far(depth.size(), 2.9f);  // valid depth, all beyond the roi
+  Eigen::Isometry3d bad_pose = cam;
+  bad_pose.linear() *= 2.0;
+  Eigen::Isometry3d looking_up = cam;
+  looking_up.linear() = -looking_up.linear();
+  looking_up.linear().col(0) *= -1;  // stays a rotation
+  DepthFrame empty;
+  struct Case {
+    const char* name;
+    DepthFrame frame;
+    Eigen::Isometry3d pose;
+  } cases[] = {
+      {"empty frame", empty, cam},
+      {"all NaN", scenes::FrameOf(nan, camera.model()), cam},
+      {"not a rotation", scenes::FrameOf(depth, camera.model()), bad_pose},
+      {"nothing in the roi", scenes::FrameOf(far, camera.model()), looking_up},
+  };
+  TerrainMapper native;
+  PclTerrainMapper pcl;
+  TerrainMap a, b, good;
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    pcl.Process(scenes::FrameOf(depth, camera.model()), cam, &good);  // a good map first
+    ASSERT_EQ(good.status, MapStatus::kOk) << good.empty_reason;
+    native.Process(c.frame, c.pose, &a);
+    pcl.Process(c.frame, c.pose, &b);
+    EXPECT_NE(a.status, MapStatus::kOk);
+    EXPECT_EQ(ToString(b.status), std::string(ToString(a.status)));
+    EXPECT_EQ(b.empty_reason, a.empty_reason);
+    EXPECT_TRUE(b.geometry.empty);
+    EXPECT_TRUE(b.geometry.regions.empty());
+    EXPECT_TRUE(b.octomap_data.empty());
+    EXPECT_EQ(b.traversable_points.size, 0u);
+  }
+}
+
+TEST(PclBackend, AStageCanBeReplacedByAnyPclFilter) {
+  sim::DepthCameraModel model;
+  const std::vector<scenes::BenchmarkFrame> frames = scenes::BenchmarkFrames(1, false, &model);
+  PclTerrainMapper pcl(BenchOptions());
+  TerrainMap m;
+  auto farthest = [&] {
+    double x = -1;
+    for (const auto& r : m.geometry.regions) x = std::max(x, r.centroid.x());
+    return x;
+  };
+  pcl.Process(scenes::FrameOf(frames[0].depth, model), frames[0].base_T_optical, &m);
+  ASSERT_EQ(m.status, MapStatus::kOk) << m.empty_reason;
+  ASSERT_GT(farthest(), 1.0) << "the scene needs a stone beyond x = 1 m for this test";
+  // The crop replaced by a pcl::PassThrough that keeps x < 1 m only.
+  auto pass = std::make_shared<pcl::PassThrough<pcl::PointXYZ>>();
+  pass->setFilterFieldName("x");
+  pass->setFilterLimits(0.0f, 1.0f);
+  pcl.SetStageFilter(PclStage::kCrop, pass);
+  pcl.Process(scenes::FrameOf(frames[0].depth, model), frames[0].base_T_optical, &m);
+  ASSERT_EQ(m.status, MapStatus::kOk) << m.empty_reason;
+  EXPECT_LT(farthest(), 1.0);
+  for (std::size_t i = 0; i < m.traversable_points.size; ++i) ASSERT_LE(m.traversable_points.x[i], 1.0f);
+  // nullptr restores pcl::CropBox.
+  pcl.SetStageFilter(PclStage::kCrop, nullptr);
+  pcl.Process(scenes::FrameOf(frames[0].depth, model), frames[0].base_T_optical, &m);
+  EXPECT_GT(farthest(), 1.0);
+}
+
+TEST(PclBackend, SameFrameSameMap) {
+  sim::DepthCameraModel model;
+  const std::vector<scenes::BenchmarkFrame> frames = scenes::BenchmarkFrames(1, false, &model);
+  PclTerrainMapper p1(BenchOptions()), p2(BenchOptions());
+  TerrainMap a, b;
+  p1.Process(scenes::FrameOf(frames[0].depth, model), frames[0].base_T_optical, &a);
+  p2.Process(scenes::FrameOf(frames[0].depth, model), frames[0].base_T_optical, &b);
+  ASSERT_EQ(a.geometry.regions.size(), b.geometry.regions.size());
+  for (std::size_t k = 0; k < a.geometry.regions.size(); ++k)
+    EXPECT_EQ(a.geometry.regions[k].centroid, b.geometry.regions[k].centroid);
+  EXPECT_EQ(a.octomap_data, b.octomap_data);
+}
+
+TEST(PclBackend, OptionsAreValidatedNamingTheField) {
+  PclStageOptions s;
+  s.ransac_iterations = 0;
+  try {
+    PclTerrainMapper m(MapperOptions{}, s);
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("PclStageOptions.ransac_iterations = 0"), std::string::npos) << e.what();
+  }
+  MapperOptions o;
+  o.voxel_size_m = 0.5;
+  EXPECT_THROW(PclTerrainMapper{o}, std::invalid_argument);
+  PclTerrainMapper m;
+  EXPECT_THROW(m.SetOptions(o), std::invalid_argument);
+  EXPECT_DOUBLE_EQ(m.options().voxel_size_m, 0.01);  // the old options stay
+}
+
+TEST(MapperBackendKind, NamesParseBackAndOthersAreRefused) {
+  MapperBackendKind k = MapperBackendKind::kNative;
+  EXPECT_TRUE(ParseMapperBackend("pcl", &k));
+  EXPECT_EQ(k, MapperBackendKind::kPcl);
+  EXPECT_TRUE(ParseMapperBackend(ToString(MapperBackendKind::kNative), &k));
+  EXPECT_EQ(k, MapperBackendKind::kNative);
+  EXPECT_FALSE(ParseMapperBackend("PCL", &k));
+  EXPECT_EQ(k, MapperBackendKind::kNative);
+  EXPECT_EQ(MakeMapperBackend(MapperBackendKind::kPcl, MapperOptions{})->kind(), MapperBackendKind::kPcl);
+  EXPECT_EQ(MakeMapperBackend(MapperBackendKind::kNative, MapperOptions{})->kind(), MapperBackendKind::kNative);
+}
+
+}  // namespace
+}  // namespace footfall::mapping
