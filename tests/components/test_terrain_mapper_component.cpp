@@ -440,13 +440,9 @@ TEST_F(TerrainMapperPclBackendTest, PclBackendMapsTheFloorAndDumpsTheAskedFrameA
 }
 
 TEST(TerrainMapperBackendParameter, UnknownBackendIsRefusedNamingTheChoices) {
-  runtime::Context ctx(LockStepOptions());
-  runtime::ComponentOptions o;
-  o.context = &ctx;
-  o.name = "terrain_mapper";
-  o.parameters.Set("backend", std::string("opencv"), "test");
+  Graph g;  // loads the component libraries
   try {
-    runtime::ComponentRegistry::Instance().Create("footfall::mapping::TerrainMapperComponent", o);
+    g.Add("footfall::mapping::TerrainMapperComponent", "terrain_mapper", {{"backend", std::string("opencv")}});
     FAIL() << "backend 'opencv' accepted";
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("parameter 'backend' = 'opencv' is not one of: native, pcl"), std::string::npos)
