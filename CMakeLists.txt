@@ -28,6 +28,24 @@ option(FOOTFALL_BUILD_BENCHMARKS "bench_<area> executables" ON)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(FootfallHelpers)
 
+# The installed layout (cmake --install build --prefix P, and the .deb under /usr):
+#   bin/footfall, bin/footfall-*         the tools
+#   lib/                                 libfootfall_runtime.so, libfootfall_msgs.so, the cores
+#   lib/footfall/components/             component libraries (the container looks here)
+#   lib/cmake/footfall/                  find_package(footfall)
+#   include/footfall/..., include/footfall/msgs/...   public and generated headers
+#   share/footfall/{idl,launch_configs,models}
+include(GNUInstallDirs)
+set(FOOTFALL_INSTALL_COMPONENTDIR ${CMAKE_INSTALL_LIBDIR}/footfall/components)
+set(FOOTFALL_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/footfall)
+set(FOOTFALL_INSTALL_MSGS_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/footfall/msgs)
+set(FOOTFALL_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/footfall)
+file(RELATIVE_PATH FOOTFALL_BIN_TO_LIB_DIR ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+# Installed programs find the libraries relative to themselves, wherever the prefix is.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${FOOTFALL_BIN_TO_LIB_DIR}")
+# `cmake --install` and cpack install what was built; they never start a build themselves.
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
+
 # Libraries and executables land in two folders, so the container finds component
 # libraries beside itself and tests find the tools.
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
@@ -68,6 +86,9 @@ if(FOOTFALL_WITH_RUNTIME)
 endif()
 # Layer 2 (algorithm cores) and 4 (their components), one folder a family.
 add_subdirectory(components)
+
+install(DIRECTORY launch_configs/ DESTINATION ${FOOTFALL_INSTALL_DATADIR}/launch_configs)
+include(FootfallPackage)
 
 if(FOOTFALL_BUILD_TESTS OR FOOTFALL_BUILD_BENCHMARKS)
   add_subdirectory(tests)

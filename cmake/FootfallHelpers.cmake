@@ -26,3 +26,39 @@ function(footfall_add_bench)
   target_link_libraries(${B_NAME} PRIVATE ${B_LIBS} footfall_bench_report)
   target_compile_definitions(${B_NAME} PRIVATE FOOTFALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
+
+# footfall_install_core(<target> EXPORT_NAME <name>)
+# Puts a library of the tree into the footfall package as footfall::<name>: installed (a
+# static core into lib/), its include folders that lie in the tree installed into include/
+# and seen by the build tree only, include/ seen by the installed package instead.
+# Works on a target of any folder, so each family's CMakeLists stays as it is.
+function(footfall_install_core target)
+  cmake_parse_arguments(C "" "EXPORT_NAME" "" ${ARGN})
+  get_target_property(dirs ${target} INTERFACE_INCLUDE_DIRECTORIES)
+  set(wrapped "")
+  foreach(d IN LISTS dirs)
+    string(FIND "${d}" "${PROJECT_SOURCE_DIR}/" in_source)
+    string(FIND "${d}" "${PROJECT_BINARY_DIR}/" in_build)
+    if(d MATCHES "^\\$<")
+      list(APPEND wrapped "${d}")
+    elseif(in_source EQUAL 0 OR in_build EQUAL 0)
+      list(APPEND wrapped "$<BUILD_INTERFACE:${d}>")
+      install(DIRECTORY ${d}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+    elseif(d)
+      list(APPEND wrapped "${d}")
+    endif()
+  endforeach()
+  list(APPEND wrapped "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+  set_target_properties(${target} PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${wrapped}" EXPORT_NAME ${C_EXPORT_NAME})
+  install(TARGETS ${target} EXPORT footfallTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endfunction()
+
+# footfall_install_components(<target>)
+# Installs a component library where the installed container looks first
+# (<prefix>/lib/footfall/components), able to find libfootfall_runtime.so two folders up.
+function(footfall_install_components target)
+  set_target_properties(${target} PROPERTIES INSTALL_RPATH "$ORIGIN/../..")
+  install(TARGETS ${target} LIBRARY DESTINATION ${FOOTFALL_INSTALL_COMPONENTDIR})
+endfunction()

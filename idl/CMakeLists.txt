@@ -77,7 +77,17 @@ add_custom_command(
   VERBATIM)
 
 add_library(footfall_msgs SHARED ${GEN_SOURCES} ${IDL_TEXT_CPP})
-target_include_directories(footfall_msgs PUBLIC ${GEN_DIR})
+target_include_directories(footfall_msgs PUBLIC
+  $<BUILD_INTERFACE:${GEN_DIR}> $<INSTALL_INTERFACE:${FOOTFALL_INSTALL_MSGS_INCLUDEDIR}>)
+set_target_properties(footfall_msgs PROPERTIES EXPORT_NAME msgs)
 target_link_libraries(footfall_msgs PUBLIC fastrtps fastcdr)
 # Generated code is not ours to warn about.
 target_compile_options(footfall_msgs PRIVATE -w)
+
+# Installed: the library, its generated headers under include/footfall/msgs (their own
+# includes are relative to that root, as fastddsgen writes them) and the IDL files.
+install(TARGETS footfall_msgs EXPORT footfallTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${GEN_DIR}/ DESTINATION ${FOOTFALL_INSTALL_MSGS_INCLUDEDIR}
+        FILES_MATCHING PATTERN "*.h" PATTERN "*.hpp")
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${FOOTFALL_INSTALL_DATADIR}/idl
+        FILES_MATCHING PATTERN "*.idl")

@@ -2,7 +2,9 @@
 # The main job: installs what is missing, builds, and walks the default scenario (the
 # paper's first experiment: 3 m of stepping stones at 0.3 m/s) with the whole graph in one
 # process: simulated depth camera and VIO -> terrain mapper -> footstep planner -> walking
-# controller -> MuJoCo biped. Writes out/demo/report.json and pictures.
+# controller -> MuJoCo biped. Writes out/demo/report.json and pictures, and every
+# component's log lines to out/demo/log.txt; the terminal shows one progress line and one
+# result line per trial, and warnings (--log-level info shows the rest).
 # Extra arguments go to `footfall scenario` (for example --trials 20).
 set -euo pipefail
 cd "$(dirname "$0")/.."

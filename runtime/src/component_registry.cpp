@@ -1,4 +1,5 @@
 #include "footfall/runtime/component_registry.hpp"
+#include "footfall/runtime/install_layout.hpp"
 
 #include <dlfcn.h>
 #include <fmt/format.h>
@@ -95,6 +96,8 @@ std::vector<std::string> DefaultComponentSearchPath() {
     while (std::getline(ss, d, ':'))
       if (!d.empty()) dirs.push_back(d);
   }
+  // An installed prefix keeps its components beside this library (install_layout.hpp).
+  if (RunningInstalled()) dirs.push_back(InstalledComponentDir());
   char exe[PATH_MAX] = {0};
   const ssize_t n = readlink("/proc/self/exe", exe, sizeof(exe) - 1);
   if (n > 0) {

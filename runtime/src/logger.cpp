@@ -1,9 +1,8 @@
 #include "footfall/runtime/logger.hpp"
 
-#include <spdlog/sinks/stdout_color_sinks.h>
-
-#include <cstdlib>
 #include <mutex>
+
+#include "log_output.hpp"
 
 namespace footfall::runtime {
 
@@ -11,10 +10,13 @@ Logger GetLogger(const std::string& name) {
   static std::mutex mutex;
   std::lock_guard<std::mutex> lock(mutex);
   if (auto existing = spdlog::get(name)) return existing;
-  auto logger = spdlog::stderr_color_mt(name);
-  const char* level = std::getenv("FOOTFALL_LOG_LEVEL");
-  logger->set_level(level ? spdlog::level::from_str(level) : spdlog::level::info);
-  logger->set_pattern("[%H:%M:%S.%e] [%n] [%^%l%$] %v");
+  const auto sinks = detail::SharedLogSinks();
+  auto logger = std::make_shared<spdlog::logger>(name, sinks.begin(), sinks.end());
+  logger->set_level(detail::RecordLevel());
+  // Off the real-time path (see logger.hpp): each line is written out at once, so the log
+  // file of a run that crashed still ends with its last line.
+  logger->flush_on(spdlog::level::trace);
+  spdlog::register_logger(logger);
   return logger;
 }
 

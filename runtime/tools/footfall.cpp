@@ -21,6 +21,7 @@
 #include "footfall/runtime/dds_inspector.hpp"
 #include "footfall/runtime/idl_schema.hpp"
 #include "footfall/runtime/launch_config.hpp"
+#include "footfall/runtime/log_output.hpp"
 
 namespace fr = footfall::runtime;
 
@@ -46,6 +47,8 @@ struct RunFlags {
   bool stats = false;
   bool print_params = false;
   std::string dump_params;  // file
+  std::string log_level;    // empty: FOOTFALL_LOG_LEVEL or info
+  std::string log_file;
 };
 
 int Run(const RunFlags& f) {
@@ -53,6 +56,8 @@ int Run(const RunFlags& f) {
   std::unique_ptr<fr::Graph> graph;
   const bool params_only = f.print_params || !f.dump_params.empty();
   try {
+    if (!f.log_level.empty()) fr::SetTerminalLogLevel(fr::ParseLogLevel(f.log_level));
+    if (!f.log_file.empty()) fr::SetLogFile(f.log_file);
     config = fr::LoadLaunchConfig(f.config, fr::ParseLaunchArguments(f.args));
     fmt::print(stderr, "footfall run: launch arguments: {}\n", config.ArgsSummary());
     // Listing parameters needs the components built (their declared defaults), not DDS.
@@ -320,6 +325,8 @@ int main(int argc, char** argv) {
   run->add_flag("--print-params", rf.print_params,
                 "build the graph (no DDS), print every component's effective parameters and their sources, exit");
   run->add_option("--dump-params", rf.dump_params, "the same as JSON into this file, then exit");
+  run->add_option("--log-level", rf.log_level, "lowest level the terminal shows: trace, debug, info (default), warn, error, off");
+  run->add_option("--log-file", rf.log_file, "also write every log line to this file");
 
   auto* topic = app.add_subcommand("topic", "inspect the graph's topics over DDS");
   topic->require_subcommand(1);

@@ -12,6 +12,8 @@ footfall_add_gtest(NAME test_runtime_launch_arguments SOURCES test_launch_argume
                    LIBS ${RT_LIBS} nlohmann_json::nlohmann_json)
 footfall_add_gtest(NAME test_runtime_launch_validation SOURCES test_launch_validation.cpp LIBS ${RT_LIBS})
 footfall_add_gtest(NAME test_runtime_graph_build SOURCES test_graph_build.cpp LIBS ${RT_LIBS})
+footfall_add_gtest(NAME test_runtime_log_output SOURCES test_log_output.cpp LIBS ${RT_LIBS})
+target_include_directories(test_runtime_log_output PRIVATE fixtures)
 footfall_add_gtest(NAME test_runtime_idl_schema SOURCES test_idl_schema.cpp LIBS ${RT_LIBS})
 footfall_add_gtest(NAME test_runtime_processes SOURCES test_processes.cpp LIBS ${RT_LIBS} TIMEOUT 180)
 footfall_add_gtest(NAME test_runtime_diagnostics SOURCES test_diagnostics.cpp LIBS ${RT_LIBS} TIMEOUT 120)

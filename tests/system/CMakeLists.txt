@@ -27,3 +27,21 @@ footfall_add_gtest(NAME test_system_clock_offset SOURCES test_clock_offset.cpp L
 target_include_directories(test_system_clock_offset PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime/fixtures)
 add_dependencies(test_system_clock_offset footfall footfall_sim_components footfall_mapping_components
                  footfall_planning_components footfall_control_components)
+
+# A quiet main job: two terminal lines a trial, every log line in <report>/log.txt.
+footfall_add_gtest(NAME test_system_quiet_main_job SOURCES test_quiet_main_job.cpp LIBS footfall_runtime TIMEOUT 300)
+target_include_directories(test_system_quiet_main_job PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime/fixtures)
+add_dependencies(test_system_quiet_main_job footfall footfall-scenario footfall_sim_components footfall_mapping_components
+                 footfall_planning_components footfall_control_components)
+
+# The installed package: cmake --install of this build, an out-of-tree component against it.
+footfall_add_gtest(NAME test_system_installed_package SOURCES test_installed_package.cpp LIBS footfall_runtime TIMEOUT 300)
+target_include_directories(test_system_installed_package PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime/fixtures)
+add_dependencies(test_system_installed_package footfall footfall-scenario footfall_test_components footfall_sim_components
+                 footfall_mapping_components footfall_planning_components footfall_control_components)
+
+# The .deb: cpack -G DEB of this build, its file list and Depends (dpkg-deb).
+footfall_add_gtest(NAME test_system_debian_package SOURCES test_debian_package.cpp LIBS fmt::fmt TIMEOUT 400)
+target_include_directories(test_system_debian_package PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime/fixtures)
+add_dependencies(test_system_debian_package footfall footfall-scenario footfall_sim_components
+                 footfall_mapping_components footfall_planning_components footfall_control_components)

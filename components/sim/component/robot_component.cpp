@@ -6,6 +6,7 @@
 #include "footfall/msg_conversion/geometry.hpp"
 #include "footfall/runtime/component_registry.hpp"
 #include "footfall/runtime/diagnostics.hpp"
+#include "footfall/runtime/install_layout.hpp"
 
 namespace footfall::sim {
 
@@ -18,16 +19,14 @@ using runtime::QosProfile;
 
 namespace {
 
-/// A relative scenario path is looked up from the working directory, then from the
-/// source tree's launch_configs/scenarios (so `scenario: stepping_stones.yaml` works).
-std::string ResolveScenario(const std::string& path) {
-  namespace fs = std::filesystem;
-  if (fs::exists(path)) return path;
-  for (const fs::path base : {fs::path(FOOTFALL_SOURCE_DIR) / "launch_configs" / "scenarios",
-                              fs::path(FOOTFALL_SOURCE_DIR)}) {
-    if (fs::exists(base / path)) return (base / path).string();
-  }
-  return path;  // LoadScenario reports it missing
+/// A relative scenario path is looked up from the working directory, then from Footfall's
+/// launch_configs/scenarios and data folder (the source tree, or an installed prefix's
+/// share/footfall), so `scenario: stepping_stones.yaml` works from anywhere.
+std::string ResolveScenario(const std::string& path) { return runtime::ResolveDataFile(path, "scenarios"); }
+
+/// The biped's MJCF: an installed prefix's share/footfall/models, else the source tree's.
+std::string BipedModelPath() {
+  return runtime::RunningInstalled() ? runtime::DataDir() + "/models/biped.xml" : DefaultBipedModelPath();
 }
 
 void ToWrenchMsg(const Wrench& w, geometry_msgs::msg::Wrench* m) {
@@ -54,6 +53,7 @@ RobotComponent::RobotComponent(const runtime::ComponentOptions& options) : Compo
   sim.noise.ft_force_n = declare_parameter<double>("noise_ft_force_n", 0.0, {"F/T force noise sd", 0.0, 100.0});
   sim.noise.ft_torque_nm = declare_parameter<double>("noise_ft_torque_nm", 0.0, {"F/T torque noise sd", 0.0, 10.0});
 
+  sim.model_path = BipedModelPath();
   Scenario scenario = LoadScenario(ResolveScenario(scenario_path));
   sim.noise.seed = scenario.seed + static_cast<std::uint64_t>(trial);
   robot_ = std::make_unique<SimRobot>(scenario, sim);

@@ -15,6 +15,9 @@
 
 #include "footfall/bag/bag_recorder.hpp"
 #include "footfall/sim/course_families.hpp"
+#include "footfall/runtime/install_layout.hpp"
+#include "footfall/runtime/log_output.hpp"
+#include "footfall/runtime/logger.hpp"
 #include "footfall/sim/scenario.hpp"
 #include "scenario_report.hpp"
 #include "scenario_run.hpp"
@@ -109,8 +112,12 @@ int main(int argc, char** argv) {
   std::string target, report_dir;
   bool lockstep = false;
   std::vector<std::string> params;
-  o.graph_path = FOOTFALL_SOURCE_DIR "/launch_configs/default.yaml";
-  app.add_option("file", target, "scenario file (YAML), or a folder: every *.yaml in it, sorted")->required();
+  // Footfall's data folder: the source tree, or an installed prefix's share/footfall.
+  o.graph_path = footfall::runtime::DataDir() + "/launch_configs/default.yaml";
+  app.add_option("file", target,
+                 "scenario file (YAML), or a folder: every *.yaml in it, sorted (not found here: looked up in Footfall's "
+                 "launch_configs/scenarios and launch_configs)")
+      ->required();
   app.add_option("--trials", trials, "trials (per file); trial i uses sensor seed S + i")->check(CLI::Range(1, 1000));
   app.add_option("--seed", seed_offset, "first trial index (added to the scenario's seed)")->check(CLI::NonNegativeNumber);
   app.add_flag("--lockstep", lockstep, "as fast as the computer goes (the default)");
@@ -131,8 +138,26 @@ int main(int argc, char** argv) {
   app.add_option("--domain", o.domain_id, "DDS domain with --dds")->check(CLI::Range(0, 232));
   std::string record_path;
   app.add_option("--record", record_path, "record every DDS topic of the runs into this MCAP file (implies --dds)");
+  std::string log_level = "warn";
+  app.add_option("--log-level", log_level,
+                 "lowest level the terminal shows (trace, debug, info, warn, error, off); every line goes to "
+                 "<report>/log.txt whatever this is");
   app.footer("Also: footfall scenario generate --family F --seed S --count N --out DIR (families: " + FamilyList() + ")");
   CLI11_PARSE(app, argc, argv);
+  try {
+    footfall::runtime::SetTerminalLogLevel(footfall::runtime::ParseLogLevel(log_level));
+    // The report folder keeps every log line; the terminal keeps one progress line and one
+    // result line per trial, and the warnings.
+    if (!report_dir.empty()) {
+      fs::create_directories(report_dir);
+      footfall::runtime::SetLogFile(report_dir + "/log.txt");
+    }
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "footfall scenario: --log-level/--report: {}\n", e.what());
+    return 2;
+  }
+  // A scenario or folder not found from here is looked up in Footfall's launch_configs.
+  target = footfall::runtime::ResolveDataFile(target, "scenarios");
   o.use_netns = !loopback;
   o.work_dir = report_dir.empty() ? "" : report_dir;
   if (lockstep && (o.realtime || o.two_host)) {
@@ -148,6 +173,7 @@ int main(int argc, char** argv) {
     o.params[p.substr(0, eq)] = p.substr(eq + 1);
   }
   const bool folder = fs::is_directory(target);
+  const auto log = footfall::runtime::GetLogger("scenario");
   std::vector<footfall::sim::ScenarioRunResult> runs;
   struct Course {
     std::string name;
@@ -182,12 +208,16 @@ int main(int argc, char** argv) {
           if (o.realtime && !o.two_host)
             fmt::print("  the same graph by hand: {}\n", footfall::sim::FootfallRunCommand(o.graph_path, r.graph_args));
           if (o.two_host) fmt::print("  vision host: {}\n", r.vision_host_command);
+          fmt::print("log: {}; the terminal shows {} and above (--log-level)\n",
+                     report_dir.empty() ? "no file (--report DIR keeps every line in DIR/log.txt)" : report_dir + "/log.txt",
+                     log_level);
           std::fflush(stdout);
         };
         if (recorder) o.on_setup = [setup = o.on_setup, &recorder](const footfall::sim::ScenarioRunResult& r) {
           setup(r);
           WaitForRecorder(*recorder);
         };
+        log->info("trial {} of {}: {} (trial index {})", i + 1, trials, f, o.trial);
         runs.push_back(footfall::sim::RunScenario(o));
         o.dump_params_path.clear();
         if (o.dry_run) return 0;
@@ -196,6 +226,7 @@ int main(int argc, char** argv) {
         ++c.trials;
         c.successes += r.outcome == "success";
         ++outcomes[r.outcome];
+        log->info("{}", TrialLine(i + 1, r));
         if (!folder) {
           fmt::print("{}\n", TrialLine(i + 1, r));
         } else if (trials == 1) {

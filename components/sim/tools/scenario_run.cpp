@@ -15,6 +15,7 @@
 #include "footfall/msg_conversion/geometry.hpp"
 #include "footfall/runtime/container.hpp"
 #include "footfall/runtime/launch_config.hpp"
+#include "footfall/runtime/log_output.hpp"
 #include "footfall/sim/scenario.hpp"
 #include "netns_pair.hpp"
 #include "robot_component.hpp"
@@ -308,8 +309,8 @@ ScenarioRunResult RunScenario(const ScenarioRunOptions& in_options) {
   double next_progress = 0.0;
   auto progress = [&](double t, double x, int steps) {
     if (!options.progress || t < next_progress) return;
-    fmt::print(stderr, "\r[{} seed {}] t {:5.1f} s  x {:5.2f} m  steps {:3d}  plans {:3d}  replans {:2d}   ", scenario.name, r.seed, t,
-               x - start_x, steps, r.plans, r.replans);
+    fr::ShowProgress(fmt::format("[{} seed {}] t {:5.1f} s  x {:5.2f} m  steps {:3d}  plans {:3d}  replans {:2d}", scenario.name,
+                                 r.seed, t, x - start_x, steps, r.plans, r.replans));
     next_progress = t + 0.5;
   };
   graph.Start();
@@ -358,7 +359,7 @@ ScenarioRunResult RunScenario(const ScenarioRunOptions& in_options) {
     r.outcome = "error";
     r.reason = e.what();
   }
-  if (options.progress) fmt::print(stderr, "\n");
+  if (options.progress) fr::EndProgress();
   graph.Stop();
   // The robot's loop has stopped: its records may be read from this thread now.
   const SimRobot& sim = robot->robot();
