@@ -2,6 +2,7 @@
 add_library(footfall_runtime SHARED
   src/callback_executor.cpp
   src/clock.cpp
+  src/closest_name.cpp
   src/component.cpp
   src/component_registry.cpp
   src/container.cpp

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <climits>
 #include <cstdlib>
 #include <filesystem>
@@ -18,7 +19,14 @@ ComponentRegistry& ComponentRegistry::Instance() {
   return registry;
 }
 
+namespace {
+// Every Register call, duplicates included: a library whose loading adds none has no
+// FOOTFALL_REGISTER_COMPONENT in it (LoadComponentLibrary says so).
+std::atomic<long> g_register_calls{0};
+}  // namespace
+
 bool ComponentRegistry::Register(const std::string& plugin, ComponentFactory factory) {
+  ++g_register_calls;
   std::lock_guard<std::mutex> lock(mutex_);
   return factories_.emplace(plugin, std::move(factory)).second;
 }
@@ -58,12 +66,21 @@ void LoadComponentLibrary(const std::string& library, const std::vector<std::str
   std::lock_guard<std::mutex> lock(mutex);
   if (loaded.count(library)) return;
   const std::string file = library.find('/') != std::string::npos ? library : "lib" + library + ".so";
-  std::vector<std::string> tried;
-  std::string errors;
+  std::string errors, opened;
   auto try_open = [&](const std::string& path) {
-    tried.push_back(path);
+    // Linked into the program already (footfall-scenario links the sim components): its
+    // registrations ran before main, so this load adds none and that is fine.
+    const bool resident = dlopen(path.c_str(), RTLD_NOW | RTLD_NOLOAD) != nullptr;
+    const long calls = g_register_calls;
     if (void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_GLOBAL)) {
       (void)handle;  // kept loaded for the life of the process: its factories live there
+      if (!resident && g_register_calls == calls)
+        throw std::runtime_error(fmt::format(
+            "component library '{}' ({}) loaded but registered no component: put "
+            "FOOTFALL_REGISTER_COMPONENT(your_ns::YourClass) at the end of the component's .cpp, and that .cpp "
+            "into the library",
+            library, path));
+      opened = path;
       return true;
     }
     errors += std::string("\n  ") + dlerror();
@@ -82,9 +99,15 @@ void LoadComponentLibrary(const std::string& library, const std::vector<std::str
     }
     if (!ok) ok = try_open(file);  // the dynamic loader's own path (LD_LIBRARY_PATH, ...)
   }
-  if (!ok)
-    throw std::runtime_error(fmt::format("cannot load component library '{}' (searched: {}):{}", library,
-                                         fmt::join(search_dirs, ":"), errors));
+  if (!ok) {
+    const char* env = std::getenv("FOOTFALL_COMPONENT_PATH");
+    throw std::runtime_error(fmt::format(
+        "cannot load component library '{}': {} searched {} (FOOTFALL_COMPONENT_PATH {}, then the installed and the "
+        "build tree's component folders), then the dynamic loader's path; add the folder holding {} to "
+        "FOOTFALL_COMPONENT_PATH (colon separated), or give pkg as a path:{}",
+        library, file, search_dirs.empty() ? "no folders" : fmt::format("{}", fmt::join(search_dirs, ", ")),
+        env ? fmt::format("is '{}'", env) : std::string("is not set"), file, errors));
+  }
   loaded.insert(library);
 }
 

@@ -7,6 +7,7 @@
 
 #include "footfall/runtime/component_registry.hpp"
 #include "footfall/runtime/logger.hpp"
+#include "closest_name.hpp"
 
 namespace footfall::runtime {
 
@@ -48,6 +49,22 @@ void CheckTopicsUsed(const NodeConfig& node, const ComponentOptions& built_with,
                                           node.remappings.empty() ? "" : ", after its remaps", Join(resolved)));
 }
 
+// One line per parameter the config sets and the component never declared, each with the
+// nearest declared name and the whole list: a typo is found at a glance.
+std::string UndeclaredParameters(const std::vector<std::pair<std::string, std::string>>& unused,
+                                 const ParameterSet& parameters, const std::string& plugin) {
+  std::vector<std::string> declared;
+  for (const auto& d : parameters.Declared()) declared.push_back(d.name);
+  const std::string list = declared.empty() ? "it declares none" : fmt::format("it declares: {}", fmt::join(declared, ", "));
+  std::vector<std::string> lines;
+  for (const auto& [pname, where] : unused) {
+    const std::string near = detail::ClosestName(pname, declared);
+    lines.push_back(fmt::format("{}: parameter '{}' is not declared by {}{} ({})", where, pname, plugin,
+                                near.empty() ? "" : "; did you mean '" + near + "'?", list));
+  }
+  return fmt::format("{}", fmt::join(lines, "\n"));
+}
+
 // Turns the named loggers off while alive and restores their levels after: the checking
 // pass builds every component once more, and its log lines would print twice.
 class QuietLoggers {
@@ -83,12 +100,7 @@ Container::Container(Context& context, const ContainerConfig& config,
       options.qos_overrides = node.qos_overrides;
       auto component = ComponentRegistry::Instance().Create(node.plugin, options);
       const auto unused = component->parameters().Unused();
-      if (!unused.empty()) {
-        std::vector<std::string> lines;
-        for (const auto& [pname, where] : unused)
-          lines.push_back(fmt::format("{}: parameter '{}' is not declared by {}", where, pname, node.plugin));
-        throw LaunchConfigError(fmt::format("{}", fmt::join(lines, "\n")));
-      }
+      if (!unused.empty()) throw LaunchConfigError(UndeclaredParameters(unused, component->parameters(), node.plugin));
       if (check_topics) CheckTopicsUsed(node, options, context.options().clock);
       components_.push_back(std::move(component));
       nodes_.push_back(node);
@@ -97,6 +109,11 @@ Container::Container(Context& context, const ContainerConfig& config,
     } catch (const ParameterError& e) {
       throw LaunchConfigError(e.what());  // it names the file, line, component and parameter
     } catch (const std::exception& e) {
+      // A remap onto a topic of another type is the remap's mistake: point at it.
+      for (const auto& [from, to] : node.remappings)
+        if (std::string(e.what()).rfind("topic '" + to + "' has type ", 0) == 0)
+          throw LaunchConfigError(fmt::format("{}: remapping '{}' -> '{}' of component '{}' ({}): {}",
+                                              node.remap_where.at(from), from, to, node.name, node.plugin, e.what()));
       throw LaunchConfigError(fmt::format("{}: container '{}', component '{}' ({}): {}", node.where,
                                           config.name, node.name, node.plugin, e.what()));
     }

@@ -247,7 +247,12 @@ int TopicHz(const DomainFlags& f, const std::string& topic, double window_s, dou
   fr::DdsInspector inspector(f.Options());
   const auto t = WaitForPublisher(inspector, topic, f.wait_s);
   if (t.type_name.empty()) {
-    fmt::print(stderr, "footfall topic hz: no publisher of '{}' seen within {} s\n", topic, f.wait_s);
+    std::string seen;
+    for (const auto& other : inspector.Topics()) seen += (seen.empty() ? "" : ", ") + other.ros_name;
+    fmt::print(stderr,
+               "footfall topic hz: no publisher of '{}' seen on domain {} within {} s (topics seen there: {}); "
+               "a graph on another domain needs --domain N or ROS_DOMAIN_ID, a slow discovery a longer --wait\n",
+               topic, f.domain, f.wait_s, seen.empty() ? "none" : seen);
     return 1;
   }
   std::mutex mutex;
@@ -358,6 +363,9 @@ int main(int argc, char** argv) {
   hz->add_option("--duration", hz_duration, "stop after this many seconds")->check(CLI::NonNegativeNumber);
 
   CLI11_PARSE(app, argc, argv);
+  // hz waits for a publisher and its first samples: discovery on a loaded machine can take
+  // longer than the 2 s that list and info wait.
+  if (*hz && hz->count("--wait") == 0) flags.wait_s = 10.0;
   try {
     if (*run) return Run(rf);
     if (*list) return TopicList(flags, types);

@@ -3,6 +3,10 @@ add_library(footfall_test_components SHARED fixtures/test_components.cpp)
 target_link_libraries(footfall_test_components PRIVATE footfall_runtime)
 target_include_directories(footfall_test_components PRIVATE fixtures)
 
+# A library that forgets to register its component (test_new_user_errors).
+add_library(footfall_test_registers_nothing SHARED fixtures/registers_nothing.cpp)
+target_link_libraries(footfall_test_registers_nothing PRIVATE footfall_runtime)
+
 set(RT_LIBS footfall_runtime)
 footfall_add_gtest(NAME test_runtime_topics SOURCES test_topics.cpp LIBS ${RT_LIBS})
 footfall_add_gtest(NAME test_runtime_executors SOURCES test_executors.cpp LIBS ${RT_LIBS})
@@ -14,6 +18,9 @@ footfall_add_gtest(NAME test_runtime_launch_validation SOURCES test_launch_valid
 footfall_add_gtest(NAME test_runtime_graph_build SOURCES test_graph_build.cpp LIBS ${RT_LIBS})
 footfall_add_gtest(NAME test_runtime_log_output SOURCES test_log_output.cpp LIBS ${RT_LIBS})
 target_include_directories(test_runtime_log_output PRIVATE fixtures)
+footfall_add_gtest(NAME test_runtime_new_user_errors SOURCES test_new_user_errors.cpp LIBS ${RT_LIBS})
+target_include_directories(test_runtime_new_user_errors PRIVATE fixtures)
+add_dependencies(test_runtime_new_user_errors footfall footfall_test_registers_nothing)
 footfall_add_gtest(NAME test_runtime_idl_schema SOURCES test_idl_schema.cpp LIBS ${RT_LIBS})
 footfall_add_gtest(NAME test_runtime_processes SOURCES test_processes.cpp LIBS ${RT_LIBS} TIMEOUT 180)
 footfall_add_gtest(NAME test_runtime_diagnostics SOURCES test_diagnostics.cpp LIBS ${RT_LIBS} TIMEOUT 120)
