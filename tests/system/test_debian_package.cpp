@@ -1,7 +1,8 @@
 // The Debian package (issue 13): `cpack -G DEB` of this build makes footfall_<v>_<arch>.deb
 // under /usr, whose file list holds the installed layout and whose Depends name the Debian
 // package of every shared library its programs and components link (dpkg-shlibdeps
-// computes them; this test checks them against the libraries, found independently).
+// computes them; this test checks them against the libraries, found independently), and
+// whose payload, unpacked anywhere, runs.
 // Skipped with a message where dpkg-deb is missing.
 #include <gtest/gtest.h>
 #include <fmt/format.h>
@@ -137,6 +138,14 @@ TEST(DebianPackage, HoldsTheInstalledLayoutAndDependsOnTheLibrariesItLinks) {
     for (const auto& d : declared) found = found || d.rfind(must, 0) == 0;
     EXPECT_TRUE(found) << "no " << must << "* in Depends: " << depends;
   }
+  // The payload runs where it was unpacked: its tools find their libraries, components,
+  // graph and robot relative to themselves.
+  const std::string dry = Capture(fmt::format("cd {} && env -u FOOTFALL_COMPONENT_PATH {}/usr/bin/footfall scenario flat.yaml "
+                                              "--dry-run 2>&1",
+                                              dir, unpacked),
+                                  &status);
+  EXPECT_EQ(status, 0) << dry;
+  EXPECT_NE(dry.find("graph " + unpacked + "/usr/share/footfall/launch_configs/default.yaml"), std::string::npos) << dry;
   std::cout << "Depends: " << depends << "checked against " << needed.size() << " linked libraries of " << owners.size()
             << " packages\n";
 }

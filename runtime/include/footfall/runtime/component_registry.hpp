@@ -36,10 +36,12 @@ class ComponentRegistry {
 /// Loads the shared library `library` ("footfall_sim_components" finds
 /// libfootfall_sim_components.so) from `search_dirs` (then the dynamic loader's path);
 /// its static registrations run on load. Loading twice is a no-op. Throws
-/// std::runtime_error with dlerror()'s text and the directories searched.
+/// std::runtime_error with dlerror()'s text, the directories searched and
+/// FOOTFALL_COMPONENT_PATH's value, or when the library loads but registers nothing.
 void LoadComponentLibrary(const std::string& library, const std::vector<std::string>& search_dirs);
 
-/// FOOTFALL_COMPONENT_PATH (colon separated), then `<dir of the running executable>/../lib`.
+/// FOOTFALL_COMPONENT_PATH (colon separated), then, installed, `<prefix>/lib/footfall/components`
+/// (install_layout.hpp), then `<dir of the running executable>/../lib` and that dir itself.
 std::vector<std::string> DefaultComponentSearchPath();
 
 }  // namespace footfall::runtime
