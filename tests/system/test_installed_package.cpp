@@ -45,7 +45,7 @@ int InstalledPackage::install_status_ = -1;
 }  // namespace
 
 TEST_F(InstalledPackage, LaysOutToolsLibrariesComponentsHeadersAndData) {
-  for (const char* f : {"bin/footfall", "bin/footfall-scenario", "lib/libfootfall_runtime.so", "lib/libfootfall_msgs.so",
+  for (const char* f : {"bin/footfall", "bin/footfall-scenario", "bin/footfall-bag", "lib/libfootfall_runtime.so", "lib/libfootfall_msgs.so",
                         "lib/libfootfall_planning.a", "lib/libfootfall_control.a", "lib/libfootfall_mapping.a",
                         "lib/libfootfall_sim.a", "lib/libfootfall_terrain.a",
                         "lib/footfall/components/libfootfall_sim_components.so",
