@@ -49,8 +49,8 @@ endforeach()
 if(TARGET footfall_sim)
   install(DIRECTORY sim/models/ DESTINATION ${FOOTFALL_INSTALL_DATADIR}/models)
 endif()
-# `footfall bag` (components/bag): the tool and the library it and footfall-scenario link.
+# `footfall bag` (components/bag): the tool and the libraries it and footfall-scenario link.
 if(TARGET footfall_bag)
-  install(TARGETS footfall_bag LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(TARGETS footfall_mcap footfall_bag LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(TARGETS footfall-bag RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

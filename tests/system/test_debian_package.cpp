@@ -83,7 +83,7 @@ TEST(DebianPackage, HoldsTheInstalledLayoutAndDependsOnTheLibrariesItLinks) {
   ASSERT_EQ(std::system(("dpkg-deb -x " + deb + " " + unpacked).c_str()), 0);
   std::set<std::string> needed;
   for (const char* elf : {"usr/bin/footfall", "usr/bin/footfall-scenario", "usr/bin/footfall-bag",
-                          "usr/lib/libfootfall_bag.so", "usr/lib/libfootfall_runtime.so",
+                          "usr/lib/libfootfall_bag.so", "usr/lib/libfootfall_mcap.so", "usr/lib/libfootfall_runtime.so",
                           "usr/lib/libfootfall_msgs.so", "usr/lib/footfall/components/libfootfall_sim_components.so",
                           "usr/lib/footfall/components/libfootfall_mapping_components.so",
                           "usr/lib/footfall/components/libfootfall_planning_components.so",
