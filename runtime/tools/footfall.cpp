@@ -21,6 +21,7 @@
 #include "footfall/runtime/dds_inspector.hpp"
 #include "footfall/runtime/idl_schema.hpp"
 #include "footfall/runtime/launch_config.hpp"
+#include "footfall/runtime/log_output.hpp"
 
 namespace fr = footfall::runtime;
 
@@ -46,6 +47,8 @@ struct RunFlags {
   bool stats = false;
   bool print_params = false;
   std::string dump_params;  // file
+  std::string log_level;    // empty: FOOTFALL_LOG_LEVEL or info
+  std::string log_file;
 };
 
 int Run(const RunFlags& f) {
@@ -53,6 +56,8 @@ int Run(const RunFlags& f) {
   std::unique_ptr<fr::Graph> graph;
   const bool params_only = f.print_params || !f.dump_params.empty();
   try {
+    if (!f.log_level.empty()) fr::SetTerminalLogLevel(fr::ParseLogLevel(f.log_level));
+    if (!f.log_file.empty()) fr::SetLogFile(f.log_file);
     config = fr::LoadLaunchConfig(f.config, fr::ParseLaunchArguments(f.args));
     fmt::print(stderr, "footfall run: launch arguments: {}\n", config.ArgsSummary());
     // Listing parameters needs the components built (their declared defaults), not DDS.
@@ -242,7 +247,12 @@ int TopicHz(const DomainFlags& f, const std::string& topic, double window_s, dou
   fr::DdsInspector inspector(f.Options());
   const auto t = WaitForPublisher(inspector, topic, f.wait_s);
   if (t.type_name.empty()) {
-    fmt::print(stderr, "footfall topic hz: no publisher of '{}' seen within {} s\n", topic, f.wait_s);
+    std::string seen;
+    for (const auto& other : inspector.Topics()) seen += (seen.empty() ? "" : ", ") + other.ros_name;
+    fmt::print(stderr,
+               "footfall topic hz: no publisher of '{}' seen on domain {} within {} s (topics seen there: {}); "
+               "a graph on another domain needs --domain N or ROS_DOMAIN_ID, a slow discovery a longer --wait\n",
+               topic, f.domain, f.wait_s, seen.empty() ? "none" : seen);
     return 1;
   }
   std::mutex mutex;
@@ -320,6 +330,8 @@ int main(int argc, char** argv) {
   run->add_flag("--print-params", rf.print_params,
                 "build the graph (no DDS), print every component's effective parameters and their sources, exit");
   run->add_option("--dump-params", rf.dump_params, "the same as JSON into this file, then exit");
+  run->add_option("--log-level", rf.log_level, "lowest level the terminal shows: trace, debug, info (default), warn, error, off");
+  run->add_option("--log-file", rf.log_file, "also write every log line to this file");
 
   auto* topic = app.add_subcommand("topic", "inspect the graph's topics over DDS");
   topic->require_subcommand(1);
@@ -351,6 +363,9 @@ int main(int argc, char** argv) {
   hz->add_option("--duration", hz_duration, "stop after this many seconds")->check(CLI::NonNegativeNumber);
 
   CLI11_PARSE(app, argc, argv);
+  // hz waits for a publisher and its first samples: discovery on a loaded machine can take
+  // longer than the 2 s that list and info wait.
+  if (*hz && hz->count("--wait") == 0) flags.wait_s = 10.0;
   try {
     if (*run) return Run(rf);
     if (*list) return TopicList(flags, types);
