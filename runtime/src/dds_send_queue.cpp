@@ -70,6 +70,10 @@ void DdsSendQueue::Run() {
   for (;;) {
     while (sem_wait(&items_) != 0 && errno == EINTR) {
     }
+    // Read before draining: once stop is seen, every Push happened before it (the queue is
+    // being destroyed), so this drain sends them all. Checked after the drain instead, a
+    // Push landing between the drain's end and the check would be lost (a test found it).
+    const bool stopping = stop_.load(std::memory_order_acquire);
     std::shared_ptr<const void> sample;
     while (PopInto(&sample)) {
       if (writer_->Write(sample.get()))
@@ -83,7 +87,7 @@ void DdsSendQueue::Run() {
       GetLogger("dds")->warn("{}: DDS send queue full, {} sample(s) not sent so far (the sender thread falls behind the publisher)",
                              name_, dropped);
     reported = dropped;
-    if (stop_.load(std::memory_order_acquire)) return;
+    if (stopping) return;
   }
 }
 
