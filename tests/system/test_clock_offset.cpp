@@ -27,13 +27,6 @@ namespace {
 constexpr int kSkewedDomain = 93, kSyncedDomain = 94;
 const std::string kFootfall = FOOTFALL_BINARY_DIR "/bin/footfall";
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 class StatusWatcher : public fr::Component {
  public:
   explicit StatusWatcher(const fr::ComponentOptions& o) : Component(o) {
@@ -64,7 +57,7 @@ class ClockOffset : public ::testing::Test {
   }
   // The default graph on wall time on `domain`, and a watcher of /controller/status there.
   void Prepare(int domain) {
-    std::string graph = Slurp(FOOTFALL_SOURCE_DIR "/launch_configs/default.yaml");
+    std::string graph = ft::ReadFile(FOOTFALL_SOURCE_DIR "/launch_configs/default.yaml");
     auto replace = [&](const std::string& from, const std::string& to) {
       const auto at = graph.find(from);
       ASSERT_NE(at, std::string::npos) << "default.yaml changed: no '" << from << "'";
@@ -108,7 +101,7 @@ class ClockOffset : public ::testing::Test {
     ASSERT_TRUE(motion_->Wait(40)) << "motion host did not end";
     ASSERT_TRUE(vision_->Wait(40)) << "vision host did not end";
   }
-  std::string Logs() const { return "\n--- motion:\n" + Slurp(dir_ + "/motion.log") + "\n--- vision:\n" + Slurp(dir_ + "/vision.log"); }
+  std::string Logs() const { return "\n--- motion:\n" + ft::ReadFile(dir_ + "/motion.log") + "\n--- vision:\n" + ft::ReadFile(dir_ + "/vision.log"); }
 
   std::string dir_;
   std::unique_ptr<fr::Context> ctx_;
@@ -118,7 +111,7 @@ class ClockOffset : public ::testing::Test {
 
 TEST_F(ClockOffset, PlannerHostTwoSecondsAheadIsRefusedWithTheOffsetAndTheRobotStands) {
   Run("+2s", kSkewedDomain);
-  const std::string motion = Slurp(dir_ + "/motion.log");
+  const std::string motion = ft::ReadFile(dir_ + "/motion.log");
   EXPECT_NE(motion.find("the planner's clock is 2.0"), std::string::npos) << Logs();
   EXPECT_NE(motion.find("s ahead of this host's (limit 0.050 s): sync the two hosts"), std::string::npos) << Logs();
   const auto st = watcher_->status();
@@ -131,7 +124,7 @@ TEST_F(ClockOffset, PlannerHostTwoSecondsAheadIsRefusedWithTheOffsetAndTheRobotS
 
 TEST_F(ClockOffset, SynchronisedHostsShowNoOffsetRefusal) {
   Run("", kSyncedDomain);
-  EXPECT_EQ(Slurp(dir_ + "/motion.log").find("sync the two hosts"), std::string::npos) << Logs();
+  EXPECT_EQ(ft::ReadFile(dir_ + "/motion.log").find("sync the two hosts"), std::string::npos) << Logs();
   const auto st = watcher_->status();
   ASSERT_TRUE(st != nullptr) << "no /controller/status reached this process" << Logs();
   EXPECT_LT(std::abs(st->planner_clock_offset_ms()), 50.0) << Logs();

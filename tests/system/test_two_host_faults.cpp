@@ -34,13 +34,6 @@ namespace {
 constexpr int kDomain = 47;
 const std::string kFootfall = FOOTFALL_BINARY_DIR "/bin/footfall";
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 bool Replace(std::string* text, const std::string& from, const std::string& to) {
   const auto at = text->find(from);
   if (at == std::string::npos) return false;
@@ -115,7 +108,7 @@ class TwoHostFaults : public ::testing::Test {
     net_ = std::make_unique<footfall::sim::NetnsPair>(std::to_string(getpid() % 100000), 233);
     if (!net_->Available()) GTEST_SKIP() << "two network namespaces: " << net_->why() << "; skipped";
     dir_ = ft::TempDir("two_host_faults");
-    std::string graph = Slurp(FOOTFALL_SOURCE_DIR "/launch_configs/default.yaml");
+    std::string graph = ft::ReadFile(FOOTFALL_SOURCE_DIR "/launch_configs/default.yaml");
     // UDP only: the namespaces share /dev/shm, and two real hosts would not.
     ASSERT_TRUE(Replace(&graph, "- dds: {domain_id: 0, transports: [shm, udpv4]",
                         "- dds: {domain_id: " + std::to_string(kDomain) + ", transports: [udpv4]"))
@@ -128,7 +121,7 @@ class TwoHostFaults : public ::testing::Test {
     // runs them on the stones (how the README's faults table was measured).
     const char* env = std::getenv("FOOTFALL_FAULT_COURSE");
     const std::string name = env && *env ? env : "flat";
-    std::string course = Slurp(FOOTFALL_SOURCE_DIR "/launch_configs/scenarios/" + name + ".yaml");
+    std::string course = ft::ReadFile(FOOTFALL_SOURCE_DIR "/launch_configs/scenarios/" + name + ".yaml");
     const auto at = course.find("time_limit_s: ");
     ASSERT_NE(at, std::string::npos) << name << ".yaml has no time limit";
     course.replace(at, course.find('\n', at) - at, "time_limit_s: 90");
@@ -185,8 +178,8 @@ class TwoHostFaults : public ::testing::Test {
   }
   std::string Logs() const {
     std::string out;
-    for (int i = 1; i <= motion_starts_; ++i) out += "\n--- motion host " + std::to_string(i) + ":\n" + Slurp(dir_ + "/motion_host" + std::to_string(i) + ".log");
-    for (int i = 1; i <= vision_starts_; ++i) out += "\n--- vision host " + std::to_string(i) + ":\n" + Slurp(dir_ + "/vision_host" + std::to_string(i) + ".log");
+    for (int i = 1; i <= motion_starts_; ++i) out += "\n--- motion host " + std::to_string(i) + ":\n" + ft::ReadFile(dir_ + "/motion_host" + std::to_string(i) + ".log");
+    for (int i = 1; i <= vision_starts_; ++i) out += "\n--- vision host " + std::to_string(i) + ":\n" + ft::ReadFile(dir_ + "/vision_host" + std::to_string(i) + ".log");
     return out;
   }
   // Walks onto the stones: 4 steps taken, no verdict yet.
@@ -219,7 +212,7 @@ TEST_F(TwoHostFaults, VisionHostKilledMidWalkRobotStandsThenWalksOnWhenItReturns
   std::this_thread::sleep_for(std::chrono::seconds(2));
   EXPECT_EQ(watcher_->world()->outcome(), "running") << Outcome() << Logs();
   EXPECT_EQ(Steps(), stood_at) << "stepped while the planner was lost";
-  const std::string motion_log = Slurp(dir_ + "/motion_host1.log");
+  const std::string motion_log = ft::ReadFile(dir_ + "/motion_host1.log");
   EXPECT_NE(motion_log.find("planner lost"), std::string::npos) << Logs();
   StartVision();
   const auto restarted = std::chrono::steady_clock::now();
@@ -230,7 +223,7 @@ TEST_F(TwoHostFaults, VisionHostKilledMidWalkRobotStandsThenWalksOnWhenItReturns
   std::printf("[fault] vision host restarted: first step after %.2f s; outcome %s\n", to_walk, Outcome().c_str());
   EXPECT_EQ(watcher_->world()->outcome(), "success") << Outcome() << Logs();
   EXPECT_FALSE(watcher_->status()->planner_lost());
-  EXPECT_NE(Slurp(dir_ + "/motion_host1.log").find("planner back"), std::string::npos) << Logs();
+  EXPECT_NE(ft::ReadFile(dir_ + "/motion_host1.log").find("planner back"), std::string::npos) << Logs();
 }
 
 TEST_F(TwoHostFaults, LinkCutForTwoSecondsRobotStandsThenWalksOn) {
@@ -273,7 +266,7 @@ TEST_F(TwoHostFaults, MotionHostRestartedUnderARunningVisionHostWalksTheCourseAg
               Outcome().c_str());
   EXPECT_EQ(watcher_->world()->outcome(), "success") << Outcome() << Logs();
   EXPECT_TRUE(vision_->Running()) << Logs();
-  const std::string vision_log = Slurp(dir_ + "/vision_host1.log");
+  const std::string vision_log = ft::ReadFile(dir_ + "/vision_host1.log");
   const auto reset_at = vision_log.find("clock reset");
   ASSERT_NE(reset_at, std::string::npos) << Logs();
   // Nothing of the old run refused the new one. Before, the VIO refused every new
@@ -304,7 +297,7 @@ TEST_F(TwoHostFaults, ForgedRevisionsFromAnotherWriterAreRefusedAndTheRobotCross
               st->foreign_plans(), st->plans_accepted(), Outcome().c_str());
   EXPECT_GT(watcher_->forged(), 5);
   EXPECT_GE(st->foreign_plans(), static_cast<unsigned>(watcher_->forged()) / 2) << "forged plans were not refused as foreign";
-  EXPECT_NE(Slurp(dir_ + "/motion_host1.log").find("a second writer publishes plans"), std::string::npos) << Logs();
+  EXPECT_NE(ft::ReadFile(dir_ + "/motion_host1.log").find("a second writer publishes plans"), std::string::npos) << Logs();
 }
 
 }  // namespace
