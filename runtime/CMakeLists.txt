@@ -22,6 +22,7 @@ add_library(footfall_runtime SHARED
   src/parameters.cpp
   src/periodic_loop.cpp
   src/qos.cpp
+  src/sim_clock_driver.cpp
   src/timers.cpp)
 target_include_directories(footfall_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

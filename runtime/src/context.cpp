@@ -40,6 +40,10 @@ void Context::FollowClockTopic() {
   auto core = std::make_shared<SubscriptionCore<rosgraph_msgs::msg::Clock>>(
       "/clock",
       [this](const std::shared_ptr<const rosgraph_msgs::msg::Clock>& c, const MessageInfo& info) {
+        // In this process the simulator drives the clock itself (SimClock::Advance, or its
+        // SimClockDriver off the real-time thread): following its own /clock again would
+        // run every observer twice, on the publisher's (real-time) thread.
+        if (!info.from_dds) return;
         OnClockSample(Time{static_cast<std::int64_t>(c->clock().sec()) * kNsPerSecond + c->clock().nanosec()}, info);
       },
       Delivery::kInlineAnyThread, 1, clock_strand_);  // Advance is thread-safe: no executor hop

@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "footfall/runtime/component.hpp"
+#include "footfall/runtime/periodic_loop.hpp"
 
 namespace footfall::runtime {
 
@@ -74,9 +75,51 @@ const Diagnostics::Entry* Diagnostics::FindConst(std::string_view what, bool is_
   return nullptr;
 }
 
+void Diagnostics::Defer(const char* what, bool is_reject, std::uint64_t n) {
+  for (auto& slot : deferred_) {
+    const char* w = slot.what.load(std::memory_order_acquire);
+    if (w == nullptr) {
+      if (!slot.what.compare_exchange_strong(w, what, std::memory_order_acq_rel)) {
+        if (w != what) continue;  // another key took it first
+      } else {
+        slot.is_reject.store(is_reject, std::memory_order_relaxed);
+        slot.ready.store(true, std::memory_order_release);
+      }
+    } else if (w != what || slot.is_reject.load(std::memory_order_relaxed) != is_reject) {
+      continue;
+    }
+    slot.n.fetch_add(n, std::memory_order_acq_rel);
+    any_deferred_.store(true, std::memory_order_release);
+    return;
+  }
+  deferred_lost_.fetch_add(n, std::memory_order_relaxed);
+}
+
+void Diagnostics::FoldDeferred() {
+  if (!any_deferred_.exchange(false, std::memory_order_acq_rel)) return;
+  for (auto& slot : deferred_) {
+    if (!slot.ready.load(std::memory_order_acquire)) continue;
+    const std::uint64_t n = slot.n.exchange(0, std::memory_order_acq_rel);
+    if (n == 0) continue;
+    Entry& e = Find(slot.what.load(std::memory_order_acquire), slot.is_reject.load(std::memory_order_relaxed));
+    e.total += n;
+    if (!e.is_reject) continue;
+    rejected_in_period_ += n;
+    if (e.last_reason.empty()) e.last_reason.assign("(not kept: refused on the real-time thread while the status was taken)");
+    last_entry_ = static_cast<int>(&e - entries_.data());
+  }
+}
+
 std::uint64_t Diagnostics::Reject(const char* what, std::string_view reason) {
   const Time t = StampNow();
-  std::lock_guard<std::mutex> lock(mutex_);
+  std::unique_lock<std::mutex> lock(mutex_, std::defer_lock);
+  if (!OnRealtimeThread()) {
+    lock.lock();
+  } else if (!lock.try_lock()) {
+    Defer(what, true, 1);
+    return 0;  // deferred: the caller's first/every-Nth logging skips it
+  }
+  FoldDeferred();
   Entry& e = Find(what, true);
   ++e.total;
   e.last_reason.assign(Cut(reason));
@@ -87,7 +130,14 @@ std::uint64_t Diagnostics::Reject(const char* what, std::string_view reason) {
 }
 
 std::uint64_t Diagnostics::Count(const char* what, std::uint64_t n) {
-  std::lock_guard<std::mutex> lock(mutex_);
+  std::unique_lock<std::mutex> lock(mutex_, std::defer_lock);
+  if (!OnRealtimeThread()) {
+    lock.lock();
+  } else if (!lock.try_lock()) {
+    Defer(what, false, n);
+    return 0;
+  }
+  FoldDeferred();
   Entry& e = Find(what, false);
   e.total += n;
   return e.total;
@@ -105,16 +155,26 @@ void Diagnostics::ClearError() {
   error_message_.clear();
 }
 
+// Totals include counts deferred by a real-time caller and not folded in yet.
+std::uint64_t Diagnostics::PendingLocked(std::string_view what, bool is_reject) const {
+  std::uint64_t n = 0;
+  for (const auto& slot : deferred_)
+    if (slot.ready.load(std::memory_order_acquire) && slot.is_reject.load(std::memory_order_relaxed) == is_reject &&
+        what == slot.what.load(std::memory_order_acquire))
+      n += slot.n.load(std::memory_order_acquire);
+  return n;
+}
+
 std::uint64_t Diagnostics::rejected(std::string_view what) const {
   std::lock_guard<std::mutex> lock(mutex_);
   const Entry* e = FindConst(what, true);
-  return e ? e->total : 0;
+  return (e ? e->total : 0) + PendingLocked(what, true);
 }
 
 std::uint64_t Diagnostics::counter(std::string_view what) const {
   std::lock_guard<std::mutex> lock(mutex_);
   const Entry* e = FindConst(what, false);
-  return e ? e->total : 0;
+  return (e ? e->total : 0) + PendingLocked(what, false);
 }
 
 std::string Diagnostics::last_reason(std::string_view what) const {
@@ -133,6 +193,7 @@ diagnostic_msgs::msg::DiagnosticStatus Diagnostics::TakeStatus() {
     // Copy under the lock into reused strings (no allocation once warm), format outside,
     // so a real-time caller of Reject() never waits for the message to be built.
     std::lock_guard<std::mutex> lock(mutex_);
+    FoldDeferred();
     snapshot_.resize(entries_.size());
     for (std::size_t i = 0; i < entries_.size(); ++i) {
       snapshot_[i].key.assign(entries_[i].key);
@@ -161,6 +222,8 @@ diagnostic_msgs::msg::DiagnosticStatus Diagnostics::TakeStatus() {
     s.level(kOk);
     s.message("OK");
   }
+  if (const std::uint64_t lost = deferred_lost_.load(std::memory_order_relaxed))
+    s.values().push_back(Kv("diagnostics.deferred_lost", std::to_string(lost)));  // all slots were taken
   for (const Entry& e : snapshot_) {
     if (e.is_reject) {
       s.values().push_back(Kv("rejected." + e.key, std::to_string(e.total)));

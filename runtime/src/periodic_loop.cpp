@@ -116,8 +116,17 @@ void PeriodicLoop::OnSimAdvance(Time now) {
   }
 }
 
+namespace {
+thread_local bool t_on_realtime_loop = false;
+}  // namespace
+
+bool OnRealtimeThread() { return t_on_realtime_loop; }
+
 void PeriodicLoop::ThreadMain() {
   pthread_setname_np(pthread_self(), name_.substr(0, 15).c_str());
+  // Asked for, granted or not: code on this thread keeps to the real-time rules either way,
+  // so a machine without CAP_SYS_NICE runs the same code path as the robot.
+  t_on_realtime_loop = options_.sched_fifo;
   if (options_.cpu >= 0) {
     cpu_set_t set;
     CPU_ZERO(&set);

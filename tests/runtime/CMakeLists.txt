@@ -11,6 +11,7 @@ set(RT_LIBS footfall_runtime)
 footfall_add_gtest(NAME test_runtime_topics SOURCES test_topics.cpp LIBS ${RT_LIBS})
 footfall_add_gtest(NAME test_runtime_executors SOURCES test_executors.cpp LIBS ${RT_LIBS})
 footfall_add_gtest(NAME test_runtime_dds_send_queue SOURCES test_dds_send_queue.cpp LIBS ${RT_LIBS})
+footfall_add_gtest(NAME test_runtime_read_mostly SOURCES test_read_mostly.cpp LIBS ${RT_LIBS})
 footfall_add_gtest(NAME test_runtime_launch_config SOURCES test_launch_config.cpp LIBS ${RT_LIBS})
 footfall_add_gtest(NAME test_runtime_launch_arguments SOURCES test_launch_arguments.cpp
                    LIBS ${RT_LIBS} nlohmann_json::nlohmann_json)

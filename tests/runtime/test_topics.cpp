@@ -267,6 +267,60 @@ TEST(Topics, OffThreadDdsSendsReachAnotherParticipantInOrder) {
   sender_ctx.Stop();
 }
 
+// Free-running (a threaded executor), a real-time publisher's queued subscriptions are fed
+// from the topic's sender thread: queueing onto a strand takes the strand's and the
+// executor's locks, which the publisher's thread must not share. Inline subscriptions still
+// run at once on the publisher's thread, with the same pointer; nothing is lost in order.
+TEST(Topics, OffThreadPublisherFeedsQueuedSubscriptionsFromItsSenderThread) {
+  fr::Context ctx(InProcess(2));
+  OffThreadTalker talker(Named(&ctx, "talker"));
+  Listener inline_sub(Named(&ctx, "inline"), fr::Delivery::kInline);
+  std::mutex m;
+  std::vector<std::thread::id> queued_threads;
+  std::vector<std::uint32_t> queued_seqs;
+  fr::Component queued(Named(&ctx, "queued"));
+  auto sub = queued.create_subscription<FootstepPlan>(
+      "/plans", fr::QosProfile::Reliable(100),
+      [&](const std::shared_ptr<const FootstepPlan>& p) {
+        std::lock_guard<std::mutex> lock(m);
+        queued_threads.push_back(std::this_thread::get_id());
+        queued_seqs.push_back(p->request_seq());
+      });
+  ctx.Start();
+  ASSERT_TRUE(ctx.GetTopic<FootstepPlan>("/plans").sends_off_thread());
+  std::vector<std::shared_ptr<const FootstepPlan>> sent;
+  for (std::uint32_t i = 0; i < 20; ++i) {
+    auto p = std::make_shared<FootstepPlan>();
+    p->request_seq(i);
+    sent.push_back(p);
+    talker.pub->Publish(sent.back());
+    ASSERT_EQ(inline_sub.Got().size(), i + 1) << "inline delivery is synchronous";
+    EXPECT_EQ(inline_sub.Got().back().get(), sent.back().get()) << "zero copy";
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));  // the ring holds 4: keep under it
+  }
+  ASSERT_TRUE(WaitFor([&] {
+    std::lock_guard<std::mutex> lock(m);
+    return queued_seqs.size() == 20;
+  }));
+  ctx.Stop();
+  for (std::uint32_t i = 0; i < 20; ++i) EXPECT_EQ(queued_seqs[i], i);
+  for (const auto& id : queued_threads) EXPECT_NE(id, std::this_thread::get_id()) << "ran on the publisher's thread";
+  EXPECT_EQ(talker.pub->counters().dds_write_failures, 0u) << "nothing dropped";
+}
+
+// In lock step (a manual executor) the same publisher queues synchronously: the driver's
+// RunUntilIdle must find the work, or lock-step runs would stop repeating.
+TEST(Topics, OffThreadPublisherQueuesSynchronouslyUnderAManualExecutor) {
+  fr::Context ctx(InProcess(0));
+  OffThreadTalker talker(Named(&ctx, "talker"));
+  Listener queued(Named(&ctx, "queued"), fr::Delivery::kQueued);
+  ctx.Start();
+  talker.pub->Publish(std::make_shared<const FootstepPlan>());
+  EXPECT_GE(ctx.executor().RunUntilIdle(), 1u);
+  EXPECT_EQ(queued.Got().size(), 1u);
+  ctx.Stop();
+}
+
 TEST(MessageInfo, TwoPublishersInOneProcessAreToldApart) {
   fr::Context ctx(InProcess(0));
   fr::Component a(Named(&ctx, "a")), b(Named(&ctx, "b")), c(Named(&ctx, "c"));

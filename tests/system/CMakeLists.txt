@@ -45,3 +45,10 @@ footfall_add_gtest(NAME test_system_debian_package SOURCES test_debian_package.c
 target_include_directories(test_system_debian_package PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime/fixtures)
 add_dependencies(test_system_debian_package footfall footfall-scenario footfall_sim_components
                  footfall_mapping_components footfall_planning_components footfall_control_components)
+
+# The free-running robot's real-time tick takes no blocking lock and allocates nothing (it
+# defines pthread_mutex_lock and operator new, counting: a binary of its own).
+footfall_add_gtest(NAME test_system_realtime_tick SOURCES test_realtime_tick.cpp LIBS footfall_runtime dl TIMEOUT 120)
+set_target_properties(test_system_realtime_tick PROPERTIES ENABLE_EXPORTS ON)
+add_dependencies(test_system_realtime_tick footfall_sim_components footfall_mapping_components
+                 footfall_planning_components footfall_control_components)

@@ -103,6 +103,9 @@ class WalkingControllerComponent : public runtime::Component {
     command_pub_ = create_publisher<footfall::msg::JointCommand>("/robot/command", QosProfile::BestEffort(1), 8, kOffThread);
     request_pub_ = create_publisher<footfall::msg::FootstepRequest>("/planning/request", QosProfile::Reliable(4), 8, kOffThread);
     status_pub_ = create_publisher<footfall::msg::ControllerStatus>("/controller/status", QosProfile::Reliable(1), 8, kOffThread);
+    // Every pooled request sized now (the IDL's bound: 8 buffered steps), so the tick never
+    // grows one (consecutive Borrows hand out each slot once).
+    for (int k = 0; k < 8; ++k) request_pub_->Borrow()->buffered().reserve(8);
     state_sub_ = create_subscription<footfall::msg::RobotState>(
         "/robot/state", QosProfile::BestEffort(1),
         [this](const std::shared_ptr<const footfall::msg::RobotState>& s) { OnState(*s); }, {runtime::Delivery::kInline});
@@ -500,7 +503,7 @@ class WalkingControllerComponent : public runtime::Component {
   void PublishRequest(const FootstepRequestInfo& info, const footfall::msg::RobotState& s) {
     auto r = request_pub_->Borrow();
     r->header().stamp(s.header().stamp());
-    r->header().frame_id("base_level");
+    r->header().frame_id() = "base_level";
     r->seq(info.seq);
     // FootstepRequestInfo poses are already in the levelled base frame.
     const Eigen::Isometry3d id = Eigen::Isometry3d::Identity();
@@ -518,9 +521,11 @@ class WalkingControllerComponent : public runtime::Component {
     const ControllerSignals& sig = controller_->signals();
     auto st = status_pub_->Borrow();
     st->header().stamp(s.header().stamp());
-    st->header().frame_id("controller_world");
+    // Assigned in place: a pooled message keeps its strings' storage, so the real-time tick
+    // allocates nothing (a std::string made from "controller_world" would: 16 chars).
+    st->header().frame_id() = "controller_world";
     st->state(static_cast<std::uint8_t>(controller_->state()));
-    st->state_name(Name(controller_->state()));
+    st->state_name() = Name(controller_->state());
     st->step_index(static_cast<std::uint32_t>(sig.completed_steps));
     const bool swinging = controller_->buffer().swinging(t);
     st->phase(swinging ? 1 : 0);
@@ -542,7 +547,7 @@ class WalkingControllerComponent : public runtime::Component {
       std::unique_lock<std::mutex> lock(reason_mutex_, std::try_to_lock);
       if (lock.owns_lock()) last_refusal_shown_ = last_refusal_;
     }
-    st->last_rejection(last_refusal_shown_);
+    st->last_rejection() = last_refusal_shown_;
     st->planner_lost(controller_->planner_lost());
     st->planner_lost_count(static_cast<std::uint32_t>(planner_lost_count_.load()));
     {
@@ -555,7 +560,7 @@ class WalkingControllerComponent : public runtime::Component {
       }
     }
     st->planner_silence_s(std::isfinite(silence_s_) ? silence_s_ : -1.0);
-    st->planner_writer(planner_id_);
+    st->planner_writer() = planner_id_;
     {
       std::unique_lock<std::mutex> lock(offset_mutex_, std::try_to_lock);
       if (lock.owns_lock()) offset_shown_ = offset_s_;

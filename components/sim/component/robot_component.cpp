@@ -97,7 +97,13 @@ RobotComponent::RobotComponent(const runtime::ComponentOptions& options) : Compo
   rt.sched_fifo = declare_parameter<bool>("sched_fifo", true);  // a warning, not an error, where refused
   rt.priority = declare_parameter<int>("sched_priority", 80, {"SCHED_FIFO priority", 1, 99});
   rt.lock_memory = declare_parameter<bool>("lock_memory", false);
-  if (realtime_) create_wall_loop("physics", kControlPeriod, [this](const runtime::TickInfo&) { StepOnce(); }, rt);
+  if (realtime_) {
+    // The physics tick (SCHED_FIFO) offers each new time; a thread of the driver's runs
+    // the clock's observers (timers), which take normal threads' locks.
+    if (context().sim_clock() != nullptr)
+      clock_driver_ = std::make_unique<runtime::SimClockDriver>(context().sim_clock(), name());
+    create_wall_loop("physics", kControlPeriod, [this](const runtime::TickInfo&) { StepOnce(); }, rt);
+  }
   logger()->info("scenario '{}' ({}), {} terrain boxes, {}", scenario.name, scenario.source, scenario.terrain.size(),
                  realtime_ ? "real time" : "lock-step");
 }
@@ -180,7 +186,11 @@ void RobotComponent::StepOnce() {
   }
   robot_->Step();
   if (auto* sim = context().sim_clock()) {
-    sim->Advance(runtime::Time::FromSeconds(robot_->time()));
+    const runtime::Time now = runtime::Time::FromSeconds(robot_->time());
+    if (clock_driver_)
+      clock_driver_->Offer(now);
+    else
+      sim->Advance(now);
     auto c = clock_pub_->Borrow();
     c->clock(mc::ToTimeMsg(robot_->time()));
     clock_pub_->Publish(std::move(c));

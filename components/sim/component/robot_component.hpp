@@ -15,6 +15,7 @@
 #include <string>
 
 #include "footfall/runtime/component.hpp"
+#include "footfall/runtime/sim_clock_driver.hpp"
 #include "footfall/sim/judge.hpp"
 #include "footfall/sim/sim_robot.hpp"
 #include "footfall/sim/touchdown_recorder.hpp"
@@ -55,6 +56,8 @@ class RobotComponent : public runtime::Component {
   TouchdownRecorder touchdowns_;
   std::vector<double> event_times_;
   bool realtime_ = false;
+  // Free-running: advances the simulated clock off the physics thread (sim_clock_driver.hpp).
+  std::unique_ptr<runtime::SimClockDriver> clock_driver_;
   int world_every_ = 5;      // publish WorldState every N control periods
   int max_command_age_ = 5;  // ticks
   std::uint64_t rejected_ = 0, stale_ = 0, applied_ = 0;

@@ -75,7 +75,8 @@ class Component {
   /// How a publisher's samples reach other processes.
   enum class DdsSend {
     kOnPublishThread,  ///< Publish() serialises and sends (the default)
-    kOffThread,        ///< a sender thread of the topic's does: for real-time publishers
+    kOffThread,        ///< a sender thread of the topic's does (and feeds queued in-process
+                       ///< subscriptions when free-running): for real-time publishers
   };
   template <class T>
   std::shared_ptr<Publisher<T>> create_publisher(const std::string& topic, QosProfile qos,
@@ -84,7 +85,8 @@ class Component {
     const std::string resolved = ResolveTopic(topic);
     qos = EffectiveQos(resolved, qos);
     auto& entry = context_->GetTopic<T>(resolved);
-    entry.EnsureWriter(qos, dds_send == DdsSend::kOffThread);
+    // Free-running (threaded executor): the sender thread feeds queued subscriptions too.
+    entry.EnsureWriter(qos, dds_send == DdsSend::kOffThread, !context_->executor().manual());
     return std::make_shared<Publisher<T>>(&entry, qos, pool_size);
   }
 

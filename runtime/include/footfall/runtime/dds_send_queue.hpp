@@ -1,6 +1,10 @@
 // Sends a topic's samples to its DdsWriter from a normal-priority thread of its own, so a
 // publisher on a real-time thread (the robot's 500 Hz tick, the controller it runs inline)
-// never waits on serialisation or a network send.
+// never waits on serialisation or a network send. When the process runs free (a threaded
+// executor), the same thread also hands the samples to the topic's queued in-process
+// subscriptions (`deliver_local`): queueing onto a strand takes the strand's and the
+// executor's mutexes, which the real-time thread must not share with normal threads.
+// Inline subscriptions still run on the publisher's thread, zero copy.
 //
 // Push() takes no lock and allocates nothing: a bounded ring of slots, each with a sequence
 // number (D. Vyukov's bounded queue), and a POSIX semaphore to wake the sender (sem_post
@@ -15,10 +19,13 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "footfall/runtime/message_info.hpp"
 
 namespace footfall::runtime {
 
@@ -28,15 +35,23 @@ class DdsSendQueue {
  public:
   static constexpr std::size_t kCapacity = 4;
 
-  /// `writer` outlives the queue. `name` names the thread (the topic).
-  DdsSendQueue(DdsWriter* writer, const std::string& name);
+  using DeliverLocal = std::function<void(const std::shared_ptr<const void>&, const MessageInfo&)>;
+
+  /// `writer` (may be null: in-process only) outlives the queue. `name` names the thread
+  /// (the topic). `deliver_local`, when set, runs on the sender thread for every sample,
+  /// before it is written.
+  DdsSendQueue(DdsWriter* writer, const std::string& name, DeliverLocal deliver_local = {});
   /// Sends what is queued, then stops the thread.
   ~DdsSendQueue();
   DdsSendQueue(const DdsSendQueue&) = delete;
   DdsSendQueue& operator=(const DdsSendQueue&) = delete;
 
   /// Any thread, lock-free. False (and counted in dropped()) when the ring is full.
-  bool Push(std::shared_ptr<const void> sample);
+  /// `to_dds`: write it to the DataWriter (someone outside listens, or it is latched);
+  /// `to_local`: hand it to deliver_local (if set), with `info`.
+  bool Push(std::shared_ptr<const void> sample, bool to_dds = true, bool to_local = false, const MessageInfo& info = {});
+  /// True when the queue delivers to in-process subscriptions too.
+  bool delivers_local() const { return static_cast<bool>(deliver_local_); }
 
   std::uint64_t sent() const { return sent_.load(std::memory_order_relaxed); }
   std::uint64_t failed() const { return failed_.load(std::memory_order_relaxed); }
@@ -48,11 +63,14 @@ class DdsSendQueue {
   struct Slot {
     std::atomic<std::size_t> seq{0};
     std::shared_ptr<const void> sample;
+    bool to_dds = true, to_local = false;
+    MessageInfo info;
   };
   void Run();
-  bool PopInto(std::shared_ptr<const void>* out);
+  bool PopInto(std::shared_ptr<const void>* out, Slot* flags);
 
   DdsWriter* writer_;
+  DeliverLocal deliver_local_;
   std::string name_;
   std::vector<Slot> slots_;
   std::atomic<std::size_t> head_{0};  // next position to fill (producers)

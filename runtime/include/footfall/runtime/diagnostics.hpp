@@ -15,11 +15,17 @@
 //
 // Reject() and Count() are the hot path: thread-safe (one short mutex), and after the
 // first use of a key they do not allocate (reasons are cut to kMaxReasonChars, which the
-// key's string reserved). Building and publishing the message happens on the component's
+// key's string reserved). On a real-time thread (OnRealtimeThread(): the robot's tick and
+// the controller it runs inline) they never wait for that mutex: they try it, and when a
+// normal thread holds it they add to a lock-free slot of the key instead, folded into the
+// totals by the next call that gets the lock (the reason of a deferred refusal is not
+// kept; its count is). `what` must then be a string literal (slots key on its address). Building and publishing the message happens on the component's
 // strand, from a timer on the component's clock (simulated time in lock-step runs, so
 // those stay deterministic; wall time otherwise).
 #pragma once
 
+#include <array>
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -92,6 +98,17 @@ class Diagnostics {
   };
   Time StampNow() const;
   Entry& Find(const char* what, bool is_reject);  // mutex_ held
+  // Real-time callers that found mutex_ taken: per-key lock-free counts.
+  struct DeferredSlot {
+    std::atomic<const char*> what{nullptr};  // claimed once, never released
+    std::atomic<bool> is_reject{false};
+    std::atomic<bool> ready{false};          // what and is_reject are set
+    std::atomic<std::uint64_t> n{0};
+  };
+  static constexpr std::size_t kDeferredSlots = 16;
+  void Defer(const char* what, bool is_reject, std::uint64_t n);
+  void FoldDeferred();  // mutex_ held
+  std::uint64_t PendingLocked(std::string_view what, bool is_reject) const;  // mutex_ held
   const Entry* FindConst(std::string_view what, bool is_reject) const;  // mutex_ held
 
   std::string name_;
@@ -101,6 +118,9 @@ class Diagnostics {
   std::unique_ptr<Timer> timer_;
 
   mutable std::mutex mutex_;
+  std::array<DeferredSlot, kDeferredSlots> deferred_;
+  std::atomic<std::uint64_t> deferred_lost_{0};  // every slot taken by other keys (counted)
+  std::atomic<bool> any_deferred_{false};
   std::vector<Entry> entries_;
   std::uint64_t rejected_in_period_ = 0;
   int last_entry_ = -1;  // the entry of the last rejection

@@ -19,6 +19,11 @@
 
 namespace footfall::runtime {
 
+/// True on the thread of a wall-clock loop that asked for SCHED_FIFO (the free-running
+/// robot's physics tick, and the controller it runs inline): code that may run there
+/// takes no blocking lock shared with normal threads (Diagnostics defers instead).
+bool OnRealtimeThread();
+
 struct RealtimeOptions {
   bool sched_fifo = false;  ///< request SCHED_FIFO; a warning, not an error, if refused
   int priority = 80;        ///< SCHED_FIFO priority, 1..99

@@ -48,6 +48,7 @@
 #include "footfall/runtime/message_pool.hpp"
 #include "footfall/runtime/message_traits.hpp"
 #include "footfall/runtime/qos.hpp"
+#include "footfall/runtime/read_mostly.hpp"
 
 namespace footfall::runtime {
 
@@ -111,13 +112,17 @@ class SubscriptionCore : public std::enable_shared_from_this<SubscriptionCore<T>
 
   /// True when the callback takes MessageInfo (the topic then stamps source time).
   bool wants_info() const { return static_cast<bool>(info_cb_); }
+  /// True when Deliver() runs the callback on the delivering thread (else it queues).
+  bool RunsInline(const MessageInfo& info) const {
+    return delivery_ == Delivery::kInlineAnyThread || (delivery_ == Delivery::kInline && !info.from_dds);
+  }
 
   /// Any thread. Inline: runs the callback now. Queued: enqueues (keep-last).
   void Deliver(const std::shared_ptr<const T>& msg, const MessageInfo& info) {
     if (!gate_.open()) return;
     received_.fetch_add(1, std::memory_order_relaxed);
     if (!delivered_any_.load(std::memory_order_relaxed)) delivered_any_.store(true, std::memory_order_relaxed);
-    if (delivery_ == Delivery::kInlineAnyThread || (delivery_ == Delivery::kInline && !info.from_dds)) {
+    if (RunsInline(info)) {
       Invoke(msg, info);
       return;
     }
@@ -249,7 +254,7 @@ class TopicEntry final : public TopicEntryBase {
 
   TopicEntry(std::string name, DdsParticipant* dds)
       : TopicEntryBase(std::move(name), typeid(T), MessageTraits<T>::kDdsTypeName),
-        dds_(dds), subs_(std::make_shared<const List>()) {}
+        dds_(dds), subs_(std::make_unique<const List>()) {}
 
   ~TopicEntry() override {
     reader_.reset();  // stop DDS callbacks before the list goes
@@ -260,17 +265,25 @@ class TopicEntry final : public TopicEntryBase {
   /// Creates the DataWriter on first call (cross-process topics only). `send_off_thread`:
   /// samples go to DDS from a sender thread of the topic's (DdsSendQueue), never from the
   /// publisher's thread; once one publisher asks, the topic sends so for all.
-  void EnsureWriter(const QosProfile& qos, bool send_off_thread = false) {
+  /// `defer_queued` (with send_off_thread; the process runs free): queued in-process
+  /// subscriptions are fed from that thread too, so a real-time publisher takes no strand
+  /// or executor lock. In lock step (a manual executor) they stay synchronous: the driver
+  /// must see the work it has to run.
+  void EnsureWriter(const QosProfile& qos, bool send_off_thread = false, bool defer_queued = false) {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (!qos.cross_process || dds_ == nullptr) return;
-    if (!writer_) {
+    const bool to_dds = qos.cross_process && dds_ != nullptr;
+    if (to_dds && !writer_) {
       writer_ = dds_->CreateWriter(name(), dds_type_name(), &NewType, qos);
       writer_raw_.store(writer_.get(), std::memory_order_release);
     }
-    if (send_off_thread && !send_queue_) {
-      send_queue_ = std::make_unique<DdsSendQueue>(writer_.get(), name());
-      queue_raw_.store(send_queue_.get(), std::memory_order_release);
-    }
+    if (!send_off_thread || send_queue_ || !(writer_ || defer_queued)) return;
+    DdsSendQueue::DeliverLocal local;
+    if (defer_queued)
+      local = [this](const std::shared_ptr<const void>& sample, const MessageInfo& info) {
+        DeliverQueued(std::static_pointer_cast<const T>(sample), info);
+      };
+    send_queue_ = std::make_unique<DdsSendQueue>(writer_.get(), name(), std::move(local));
+    queue_raw_.store(send_queue_.get(), std::memory_order_release);
   }
   /// True when this topic's DDS sends run on its sender thread.
   bool sends_off_thread() const { return queue_raw_.load(std::memory_order_acquire) != nullptr; }
@@ -292,10 +305,11 @@ class TopicEntry final : public TopicEntryBase {
     MessageInfo latched_info;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      auto next = std::make_shared<List>(*std::atomic_load(&subs_));
+      auto next = std::make_unique<List>(subs_.writer_view());
       next->push_back(core);
-      std::atomic_store(&subs_, std::shared_ptr<const List>(std::move(next)));
+      subs_.Replace(std::move(next));
       if (core->wants_info()) info_subs_.fetch_add(1, std::memory_order_relaxed);
+      if (!core->RunsInline(MessageInfo{})) queued_subs_.fetch_add(1, std::memory_order_relaxed);
       if (durability == Durability::kTransientLocal) {
         latched = last_;
         latched_info = last_info_;
@@ -306,14 +320,16 @@ class TopicEntry final : public TopicEntryBase {
 
   void Remove(const Core* core) {
     std::lock_guard<std::mutex> lock(mutex_);
-    auto next = std::make_shared<List>();
-    for (const auto& c : *std::atomic_load(&subs_)) {
-      if (c.get() != core)
+    auto next = std::make_unique<List>();
+    for (const auto& c : subs_.writer_view()) {
+      if (c.get() != core) {
         next->push_back(c);
-      else if (c->wants_info())
-        info_subs_.fetch_sub(1, std::memory_order_relaxed);
+        continue;
+      }
+      if (c->wants_info()) info_subs_.fetch_sub(1, std::memory_order_relaxed);
+      if (!c->RunsInline(MessageInfo{})) queued_subs_.fetch_sub(1, std::memory_order_relaxed);
     }
-    std::atomic_store(&subs_, std::shared_ptr<const List>(std::move(next)));
+    subs_.Replace(std::move(next));
   }
 
   /// The publish path: every local subscriber gets the pointer, then DDS if anyone
@@ -326,17 +342,22 @@ class TopicEntry final : public TopicEntryBase {
     // The clock is read only when someone will see it: the inline control path stays cheap.
     if (keep_last || info_subs_.load(std::memory_order_relaxed) > 0)
       info.source_timestamp_ns = info.reception_timestamp_ns = SystemTimeNow().ns;
+    DdsSendQueue* q = queue_raw_.load(std::memory_order_acquire);
+    // Queued subscriptions fed from the sender thread (the real-time path; never latched).
+    const bool defer = q != nullptr && q->delivers_local() && !keep_last;
     if (keep_last) {
       // The latched sample and the list it goes to are read together, under the lock Add
       // takes: a joiner either is in this list or finds this sample latched, never both.
-      std::shared_ptr<const List> subs;
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        last_ = msg;
-        last_info_ = info;
-        subs = std::atomic_load(&subs_);
-      }
+      std::unique_lock<std::mutex> lock(mutex_);
+      last_ = msg;
+      last_info_ = info;
+      const auto subs = subs_.Read();
+      lock.unlock();
       for (const auto& s : *subs) s->Deliver(msg, info);
+    } else if (defer) {
+      const auto subs = subs_.Read();
+      for (const auto& s : *subs)
+        if (s->RunsInline(info)) s->Deliver(msg, info);
     } else {
       DeliverLocal(msg, info);
     }
@@ -344,10 +365,13 @@ class TopicEntry final : public TopicEntryBase {
     // A latched (transient-local) sample goes to DDS even with no remote reader yet: the
     // DataWriter's own history then serves readers in other processes that match later
     // (CameraInfo is published once, in the camera's constructor, before any mapper).
-    if (w != nullptr && (keep_last || w->remote_readers() > 0)) {
-      if (DdsSendQueue* q = queue_raw_.load(std::memory_order_acquire)) {
-        q->Push(std::static_pointer_cast<const void>(msg));  // a full queue counts the drop
-      } else if (w->Write(msg.get())) {
+    const bool to_dds = w != nullptr && (keep_last || w->remote_readers() > 0);
+    const bool to_local = defer && queued_subs_.load(std::memory_order_relaxed) > 0;
+    if (q != nullptr) {
+      // A full queue counts the drop (sender thread's log, and counters()).
+      if (to_dds || to_local) q->Push(std::static_pointer_cast<const void>(msg), to_dds, to_local, info);
+    } else if (to_dds) {
+      if (w->Write(msg.get())) {
         sent_.fetch_add(1, std::memory_order_relaxed);
       } else {
         write_failures_.fetch_add(1, std::memory_order_relaxed);
@@ -357,7 +381,7 @@ class TopicEntry final : public TopicEntryBase {
 
   DdsParticipant* dds() const { return dds_; }
 
-  std::size_t local_subscriptions() const override { return std::atomic_load(&subs_)->size(); }
+  std::size_t local_subscriptions() const override { return subs_.Read()->size(); }
   int remote_readers() const override {
     DdsWriter* w = writer_raw_.load();
     return w ? w->remote_readers() : 0;
@@ -372,7 +396,7 @@ class TopicEntry final : public TopicEntryBase {
       c.sent_to_dds += q->sent();
       c.dds_write_failures += q->failed() + q->dropped();  // dropped: the send queue was full
     }
-    for (const auto& s : *std::atomic_load(&subs_)) c.callback_exceptions += s->exceptions();
+    for (const auto& s : *subs_.Read()) c.callback_exceptions += s->exceptions();
     return c;
   }
 
@@ -381,16 +405,23 @@ class TopicEntry final : public TopicEntryBase {
     return new typename MessageTraits<T>::PubSubType();
   }
   void DeliverLocal(const std::shared_ptr<const T>& msg, const MessageInfo& info) {
-    const std::shared_ptr<const List> subs = std::atomic_load(&subs_);
+    const auto subs = subs_.Read();
     for (const auto& s : *subs) s->Deliver(msg, info);
+  }
+  // The sender thread's half of a deferred publish: the queued subscriptions.
+  void DeliverQueued(const std::shared_ptr<const T>& msg, const MessageInfo& info) {
+    const auto subs = subs_.Read();
+    for (const auto& s : *subs)
+      if (!s->RunsInline(info)) s->Deliver(msg, info);
   }
 
   DdsParticipant* dds_;
   mutable std::mutex mutex_;
-  std::shared_ptr<const List> subs_;
+  ReadMostly<List> subs_;  // read on every publish, lock-free (the real-time tick publishes)
   std::shared_ptr<const T> last_;   // the latched sample (guarded by mutex_)
   MessageInfo last_info_;
   std::atomic<int> info_subs_{0};   // subscriptions that take MessageInfo
+  std::atomic<int> queued_subs_{0}; // subscriptions that queue in-process samples
   std::unique_ptr<DdsWriter> writer_;
   std::atomic<DdsWriter*> writer_raw_{nullptr};
   std::unique_ptr<DdsSendQueue> send_queue_;
