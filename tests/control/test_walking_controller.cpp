@@ -226,6 +226,37 @@ TEST(WalkingController, StopsOnRequestInDoubleSupport) {
   EXPECT_FALSE(s.swinging);
 }
 
+// A stop asked while a request is in flight: its answer (planned to walk on) must not
+// refill the buffer, or the robot walks past where it was told to stop.
+TEST(WalkingController, PlanAnsweringARequestMadeBeforeTheStopIsRefused) {
+  Loop loop;
+  loop.controller.SetWalkCommand(Eigen::Vector3d(0.3, 0, 0));
+  FootstepRequestInfo req;
+  bool asked = false;
+  loop.RunUntil(8.0, [&](double t) {
+    if (!loop.controller.FootstepRequestNeeded(t)) return;
+    if (asked) return;
+    req = loop.controller.MakeFootstepRequest(t);
+    asked = true;
+  });
+  ASSERT_TRUE(asked);
+  loop.controller.SetWalkCommand(Eigen::Vector3d::Zero());
+  loop.controller.RequestStop(loop.t);
+  Footstep steps[3];
+  Side side = req.swinging ? req.swing_target.side : Other(req.stance.side);
+  for (int i = 0; i < 3; ++i) {
+    steps[i].side = side;
+    steps[i].pose.position = Eigen::Vector3d(0.21 * (i + 1), side == Side::kRight ? -0.2 : 0.2, 0.0);
+    side = Other(side);
+  }
+  const ChangeResult r = loop.controller.SetPlanFromRequest(req.seq, steps, 3, loop.t);
+  EXPECT_FALSE(r);
+  EXPECT_NE(std::string(r.reason).find("made before the stop"), std::string::npos) << r.reason;
+  loop.RunUntil(loop.t + 3.0);
+  EXPECT_EQ(loop.controller.state(), WalkingState::kStanding);
+  EXPECT_EQ(loop.not_ok, 0);
+}
+
 TEST(WalkingController, PlannerSilentPastTimeoutStops) {
   WalkingControllerOptions o = Loop::Options();
   o.planner_timeout_s = 1.0;

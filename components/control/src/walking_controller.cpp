@@ -405,6 +405,9 @@ ChangeResult WalkingController::ModifyStep(int index, const Footstep& step, doub
 
 ChangeResult WalkingController::SetPlanFromRequest(std::uint32_t request_seq, const Footstep* steps_rel,
                                                    int count, double t) {
+  if (request_seq < stop_fence_seq_)
+    return AfterChange(ChangeResult::Refuse("plan answers request %u, made before the stop (requests from %u on count)",
+                                            request_seq, stop_fence_seq_), t);
   const RequestRecord* rec = nullptr;
   for (const RequestRecord& r : requests_)
     if (r.seq == request_seq && r.completed >= 0) rec = &r;
@@ -449,7 +452,12 @@ ChangeResult WalkingController::SetPlanFromRequest(std::uint32_t request_seq, co
   return SetPlan(world.data(), count, t);
 }
 
-void WalkingController::RequestStop(double t) { buffer_.Truncate(0, t); }
+void WalkingController::RequestStop(double t) {
+  buffer_.Truncate(0, t);
+  // A plan in flight answers a request made while walking: applied now it would refill the
+  // buffer and walk on past the stop (seen on the stepping stones: 6 of 20 stops walked on).
+  stop_fence_seq_ = next_seq_;
+}
 
 bool WalkingController::FootstepRequestNeeded(double t) const {
   if (!initialised_) return false;

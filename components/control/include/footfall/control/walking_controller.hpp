@@ -151,7 +151,8 @@ class WalkingController {
                                   double t);
   /// Changes one buffered step (0 = next landing).
   ChangeResult ModifyStep(int index, const Footstep& step, double t);
-  /// Stop on request: drop every step after the swinging one; ends in double support.
+  /// Stop on request: drop every step after the swinging one; ends in double support. Plans
+  /// answering requests made before the stop are refused from now on (they would walk on).
   void RequestStop(double t);
   /// Commanded walking velocity for requests (vx, vy m/s, yaw rate rad/s).
   void SetWalkCommand(const Eigen::Vector3d& command) { command_ = command; }
@@ -226,6 +227,7 @@ class WalkingController {
   std::uint32_t swing_retargets_ = 0;
   double last_swing_retarget_s_ = -1.0;
   std::uint32_t next_seq_ = 1;
+  std::uint32_t stop_fence_seq_ = 0;  // plans answering requests before this are refused (RequestStop)
   struct RequestRecord {
     std::uint32_t seq = 0;
     FootPose stance;
