@@ -65,7 +65,8 @@ class Watcher : public fr::Component {
     return world_;
   }
   /// From now on, every plan the planner sends is answered by a forged copy from this
-  /// process: the same request, revision + 1, its landing moved 15 cm forward.
+  /// process: the same request, revision + 1, its landing moved 15 cm forward; and by a
+  /// replay, verbatim, of the plan two before it (an old plan out of order).
   void StartForging() {
     forged_pub_ = create_publisher<footfall::msg::FootstepPlan>("/planning/footsteps", fr::QosProfile::Reliable(4), 8);
     plan_sub_ = create_subscription<footfall::msg::FootstepPlan>(
@@ -77,13 +78,29 @@ class Watcher : public fr::Component {
           auto& pos = forged->steps()[0].pose().position();
           pos.x(pos.x() + 0.15);
           forged_pub_->Publish(std::shared_ptr<const footfall::msg::FootstepPlan>(std::move(forged)));
+          std::shared_ptr<const footfall::msg::FootstepPlan> old;
+          {
+            std::lock_guard<std::mutex> lock(mutex_);
+            ++forged_;
+            seen_.push_back(p);
+            if (seen_.size() > 2) {
+              old = seen_.front();
+              seen_.erase(seen_.begin());
+            }
+          }
+          if (!old) return;
+          forged_pub_->Publish(old);
           std::lock_guard<std::mutex> lock(mutex_);
-          ++forged_;
+          ++replayed_;
         });
   }
   int forged() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return forged_;
+  }
+  int replayed() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return replayed_;
   }
   bool saw_lost() const {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -95,7 +112,8 @@ class Watcher : public fr::Component {
   std::shared_ptr<const footfall::msg::ControllerStatus> status_;
   std::shared_ptr<const footfall::msg::WorldState> world_;
   bool saw_lost_ = false;
-  int forged_ = 0;
+  int forged_ = 0, replayed_ = 0;
+  std::vector<std::shared_ptr<const footfall::msg::FootstepPlan>> seen_;  // the last real plans
   std::shared_ptr<fr::Publisher<footfall::msg::FootstepPlan>> forged_pub_;
   std::shared_ptr<fr::Subscription<footfall::msg::FootstepPlan>> plan_sub_;
   std::shared_ptr<fr::Subscription<footfall::msg::ControllerStatus>> status_sub_;
@@ -283,8 +301,8 @@ TEST_F(TwoHostFaults, MotionHostRestartedUnderARunningVisionHostWalksTheCourseAg
 
 // A second plan writer on the domain, in another process: every real plan is answered by a
 // forged revision with its landing 15 cm off (it made the robot fall before the gate). The
-// controller binds its requests to the planner that answered them, refuses the forgeries,
-// counts them, and the robot crosses.
+// controller binds its requests to the planner that answered them, refuses the forgeries
+// and the out-of-order replays of old plans, counts them, and the robot crosses.
 TEST_F(TwoHostFaults, ForgedRevisionsFromAnotherWriterAreRefusedAndTheRobotCrosses) {
   watcher_->StartForging();
   StartMotion();
@@ -293,10 +311,13 @@ TEST_F(TwoHostFaults, ForgedRevisionsFromAnotherWriterAreRefusedAndTheRobotCross
   EXPECT_EQ(watcher_->world()->outcome(), "success") << Outcome() << Logs();
   const auto st = watcher_->status();
   ASSERT_TRUE(st != nullptr);
-  std::printf("[fault] %d forged revisions sent: %u refused as foreign, %u plans accepted; outcome %s\n", watcher_->forged(),
-              st->foreign_plans(), st->plans_accepted(), Outcome().c_str());
+  const int sent = watcher_->forged() + watcher_->replayed();
+  std::printf("[fault] %d forged revisions and %d old plans replayed out of order: %u refused as foreign, %u plans accepted; "
+              "outcome %s\n",
+              watcher_->forged(), watcher_->replayed(), st->foreign_plans(), st->plans_accepted(), Outcome().c_str());
   EXPECT_GT(watcher_->forged(), 5);
-  EXPECT_GE(st->foreign_plans(), static_cast<unsigned>(watcher_->forged()) / 2) << "forged plans were not refused as foreign";
+  EXPECT_GT(watcher_->replayed(), 5);
+  EXPECT_GE(st->foreign_plans(), static_cast<unsigned>(sent) / 2) << "forged or replayed plans were not refused as foreign";
   EXPECT_NE(ft::ReadFile(dir_ + "/motion_host1.log").find("a second writer publishes plans"), std::string::npos) << Logs();
 }
 
