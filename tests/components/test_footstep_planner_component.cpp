@@ -113,8 +113,11 @@ footfall::msg::FootstepRequest Request(double stamp, std::uint32_t seq) {
 
 class FootstepPlannerComponentTest : public ::testing::Test {
  protected:
+  // The planner's parameters (a derived fixture may set some).
+  virtual std::map<std::string, runtime::ParameterValue> Params() const { return {}; }
+
   void SetUp() override {
-    planner_ = &g_.Add("footfall::planning::FootstepPlannerComponent", "footstep_planner");
+    planner_ = &g_.Add("footfall::planning::FootstepPlannerComponent", "footstep_planner", Params());
     log_ = std::make_unique<LogCapture>(planner_->logger());
     map_pub_ = &g_.Pub<footfall::msg::TerrainMap>("/terrain/map", QosProfile::Reliable(1));
     vio_pub_ = &g_.Pub<geometry_msgs::msg::PoseStamped>("/vio/pose", QosProfile::BestEffort(10));
@@ -486,6 +489,28 @@ TEST_F(FootstepPlannerComponentTest, RequestNewerThanTheVioWaitsForItsPoseThenIs
   ASSERT_EQ(plans_->size(), 1u) << log_->All();
   EXPECT_EQ(plans_->back().status(), kOk) << plans_->back().reason();
   EXPECT_EQ(plans_->back().request_seq(), 21u);
+}
+
+// With pose_extrapolation_s set, a request a few ms newer than the newest VIO pose (the
+// usual case: the VIO runs at 200 Hz) is answered at once, the pose carried forward; a
+// larger gap still waits.
+class FootstepPlannerExtrapolatingTest : public FootstepPlannerComponentTest {
+ protected:
+  std::map<std::string, runtime::ParameterValue> Params() const override { return {{"pose_extrapolation_s", 0.012}}; }
+};
+
+TEST_F(FootstepPlannerExtrapolatingTest, RequestJustNewerThanTheVioIsAnsweredAtOnce) {
+  SendMap(FloorMap(1.0));
+  plans_->clear();
+  g_.Publish(*request_pub_, Request(1.04, 23));  // 30 ms after the newest pose: waits
+  g_.Spin();
+  EXPECT_TRUE(plans_->empty()) << "answered 30 ms ahead of the VIO";
+  plans_->clear();
+  g_.Publish(*request_pub_, Request(1.018, 22));  // 8 ms after the newest pose
+  g_.Spin();
+  ASSERT_EQ(plans_->size(), 1u) << "waited for the VIO" << log_->All();
+  EXPECT_EQ(plans_->back().status(), kOk) << plans_->back().reason();
+  EXPECT_EQ(plans_->back().request_seq(), 22u);
 }
 
 }  // namespace

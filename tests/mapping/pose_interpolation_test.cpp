@@ -51,6 +51,29 @@ TEST(PoseBuffer, FindsTheBracketingPairInARing) {
   EXPECT_THROW(PoseBuffer(1), std::invalid_argument);
 }
 
+// A request a little newer than the newest VIO pose: carried forward at the VIO's velocity
+// (a walking base at 0.3 m/s turning 0.2 rad/s), not held, and only so far.
+TEST(PoseBuffer, LookupAheadCarriesTheNewestMotionForwardWithinItsLimit) {
+  PoseBuffer buf;
+  for (int i = 0; i <= 100; ++i) ASSERT_TRUE(buf.Push(At(i * 0.005, i * 0.005 * 0.3, i * 0.005 * 0.2)));
+  EXPECT_DOUBLE_EQ(buf.newest_stamp(), 0.5);
+  const auto ahead = buf.LookupAhead(0.508, 0.05, 0.012);
+  ASSERT_TRUE(ahead.ok) << ahead.reason;
+  EXPECT_NEAR(ahead.gap_s, 0.008, 1e-12);
+  EXPECT_NEAR(ahead.pose.translation().x(), 0.508 * 0.3, 1e-9);
+  EXPECT_NEAR(Eigen::AngleAxisd(ahead.pose.linear()).angle(), 0.508 * 0.2, 1e-9);
+  // Held (Lookup's rule) beyond the limit; interpolated as before inside the buffer.
+  const auto held = buf.LookupAhead(0.53, 0.05, 0.012);
+  ASSERT_TRUE(held.ok);
+  EXPECT_NEAR(held.pose.translation().x(), 0.5 * 0.3, 1e-12);
+  EXPECT_NEAR(buf.LookupAhead(0.2512, 0.05, 0.012).pose.translation().x(), 0.2512 * 0.3, 1e-9);
+  // Too sparse to know the velocity: held.
+  PoseBuffer sparse;
+  ASSERT_TRUE(sparse.Push(At(0.0, 0.0, 0.0)));
+  ASSERT_TRUE(sparse.Push(At(0.2, 0.06, 0.0)));
+  EXPECT_NEAR(sparse.LookupAhead(0.205, 0.05, 0.012).pose.translation().x(), 0.06, 1e-12);
+}
+
 TEST(LevelledFrame, KeepsYawDropsRollAndPitch) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = (Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) *

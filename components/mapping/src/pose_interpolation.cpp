@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -15,6 +16,19 @@ Eigen::Isometry3d InterpolatePose(const StampedPose& a, const StampedPose& b, do
   Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
   out.linear() = qa.slerp(alpha, qb).toRotationMatrix();
   out.translation() = (1.0 - alpha) * a.pose.translation() + alpha * b.pose.translation();
+  return out;
+}
+
+Eigen::Isometry3d ExtrapolatePose(const StampedPose& a, const StampedPose& b, double t) {
+  const double span = b.stamp_s - a.stamp_s;
+  if (!(span > 0.0)) return b.pose;
+  const double alpha = (t - a.stamp_s) / span;
+  const Eigen::Quaterniond qa(a.pose.linear()), qb(b.pose.linear());
+  // The rotation from a to b, scaled by alpha about its own axis (slerp's formula past 1).
+  const Eigen::AngleAxisd d(qa.inverse() * qb);
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.linear() = (qa * Eigen::Quaterniond(Eigen::AngleAxisd(alpha * d.angle(), d.axis()))).toRotationMatrix();
+  out.translation() = a.pose.translation() + alpha * (b.pose.translation() - a.pose.translation());
   return out;
 }
 
@@ -90,6 +104,20 @@ PoseLookup PoseBuffer::Lookup(double t, double tolerance_s) const {
   if (lo == 0) return LookupPose(At(0), At(1), t, tolerance_s);
   if (lo == size_) return LookupPose(At(size_ - 2), At(size_ - 1), t, tolerance_s);
   return LookupPose(At(lo - 1), At(lo), t, tolerance_s);
+}
+
+double PoseBuffer::newest_stamp() const { return size_ == 0 ? -std::numeric_limits<double>::infinity() : At(size_ - 1).stamp_s; }
+
+PoseLookup PoseBuffer::LookupAhead(double t, double tolerance_s, double max_ahead_s) const {
+  if (size_ < 2 || !(t > At(size_ - 1).stamp_s) || t - At(size_ - 1).stamp_s > max_ahead_s) return Lookup(t, tolerance_s);
+  const StampedPose& a = At(size_ - 2);
+  const StampedPose& b = At(size_ - 1);
+  if (b.stamp_s - a.stamp_s > 2.0 * tolerance_s) return Lookup(t, tolerance_s);  // too sparse to know the velocity
+  PoseLookup r;
+  r.ok = true;
+  r.gap_s = t - b.stamp_s;
+  r.pose = ExtrapolatePose(a, b, t);
+  return r;
 }
 
 Eigen::Isometry3d LevelledFrame(const Eigen::Isometry3d& world_T_base) {

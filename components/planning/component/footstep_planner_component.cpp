@@ -87,6 +87,11 @@ class FootstepPlannerComponent : public runtime::Component {
     double_support_s_ = declare_parameter<double>("double_support_s", 0.2, {"double support after each step, s", 0.05, 2.0});
     swing_height_ = declare_parameter<double>("swing_height", 0.05, {"clearance over the higher foothold, m", 0.0, 0.3});
     pose_tolerance_s_ = declare_parameter<double>("pose_tolerance_s", 0.05, {"VIO pose this close to a stamp, s", 1e-3, 1.0});
+    pose_ahead_s_ = declare_parameter<double>(
+        "pose_extrapolation_s", 0.0,
+        {"a request at most this much newer than the newest VIO pose is answered at once, the pose carried forward at the "
+         "VIO's velocity (0: wait for the VIO), s",
+         0.0, 0.05});
     vio_frame_ = declare_parameter<std::string>("vio_frame_id", "vio_odom", {"frame of /vio/pose (the vio component's odometry frame)", {}, {}, {}});
     // Every threshold of the replan policy under its field name, with the range the core
     // validates (one table, VisitReplanPolicyOptions).
@@ -132,7 +137,10 @@ class FootstepPlannerComponent : public runtime::Component {
           // stamp: interpolate it, never extrapolate from older samples. A request newer
           // than the VIO waits (at most pose_tolerance_s, checked when it is answered).
           const double stamp = mc::FromTimeMsg(r->header().stamp());
-          if (poses_.size() > 0 && newest_pose_ < stamp && stamp - newest_pose_ <= pose_tolerance_s_) {
+          // Up to pose_extrapolation_s newer (0 by default), it is answered now (LookupAhead):
+          // waiting for the next 200 Hz pose is most of the request-to-plan time (docs/planning.md).
+          if (poses_.size() > 0 && newest_pose_ < stamp && stamp - newest_pose_ > pose_ahead_s_ &&
+              stamp - newest_pose_ <= pose_tolerance_s_) {
             if (pending_) OnRequest(*pending_);  // superseded: answer the older one as it is
             pending_ = r;
             return;
@@ -220,7 +228,7 @@ class FootstepPlannerComponent : public runtime::Component {
     if (!has_map_) return reject("no terrain map yet");
     if (map_.empty) return reject("the newest terrain map is empty");
     const double t_req = mc::FromTimeMsg(r.header().stamp());
-    const mapping::PoseLookup at_req = poses_.Lookup(t_req, pose_tolerance_s_);
+    const mapping::PoseLookup at_req = poses_.LookupAhead(t_req, pose_tolerance_s_, pose_ahead_s_);
     if (!at_req.ok) return reject("no VIO pose at the request's stamp: " + at_req.reason);
     const Eigen::Isometry3d world_T_req = mapping::LevelledFrame(at_req.pose);
     const Eigen::Isometry3d map_T_req = world_T_map_.inverse() * world_T_req;
@@ -410,6 +418,7 @@ class FootstepPlannerComponent : public runtime::Component {
   PlanResult replanned_, revised_;  // Replan's answer, and the whole revised plan
   double single_support_s_ = 0.5, double_support_s_ = 0.2, swing_height_ = 0.05;
   double pose_tolerance_s_ = 0.05;
+  double pose_ahead_s_ = 0.0;  // pose_extrapolation_s
   std::string vio_frame_ = "vio_odom";
   std::uint64_t rejected_ = 0, revisions_ = 0, bad_poses_ = 0, foreign_frame_poses_ = 0;
   std::uint64_t held_by_lead_ = 0, score_drop_kept_ = 0;  // revisions the policy held back

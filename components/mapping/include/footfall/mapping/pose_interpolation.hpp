@@ -18,6 +18,9 @@ struct StampedPose {
 /// Translation linear, rotation slerp, at alpha = (t - a.stamp) / (b.stamp - a.stamp)
 /// clamped to [0, 1] (no extrapolation). Equal stamps give a.
 Eigen::Isometry3d InterpolatePose(const StampedPose& a, const StampedPose& b, double t);
+/// The same without the clamp: t past b carries the motion from a to b on (constant
+/// velocity). Equal stamps give b.
+Eigen::Isometry3d ExtrapolatePose(const StampedPose& a, const StampedPose& b, double t);
 
 struct PoseLookup {
   bool ok = false;
@@ -41,6 +44,14 @@ class PoseBuffer {
   /// LookupPose over the bracketing pair; not ok (with a reason) when empty or t is outside
   /// the buffered span by more than tolerance_s.
   PoseLookup Lookup(double t, double tolerance_s) const;
+  /// As Lookup, except for a t after the newest sample by at most max_ahead_s: the pose is
+  /// then carried forward at the velocity of the two newest samples (constant velocity,
+  /// translation and rotation), not held. At 200 Hz VIO and walking speeds, carrying 10 ms
+  /// forward is off by well under a millimetre, while waiting for the next sample costs a
+  /// request up to a VIO period. Needs two samples no more than 2 tolerance_s apart.
+  PoseLookup LookupAhead(double t, double tolerance_s, double max_ahead_s) const;
+  /// The newest stamp (-inf when empty).
+  double newest_stamp() const;
   std::size_t size() const { return size_; }
   void Clear() { size_ = 0; head_ = 0; }
 
