@@ -13,6 +13,7 @@ add_library(footfall_mapping STATIC
   src/depth_frame.cpp
   src/depth_to_points.cpp
   src/empty_map.cpp
+  src/map_output.cpp
   src/mapper_options.cpp
   src/octree_builder.cpp
   src/plane_segmenter.cpp

@@ -3,13 +3,13 @@
 #include <octomap/OcTree.h>
 
 #include <algorithm>
-#include <chrono>
 #include <sstream>
 #include <stdexcept>
 
 #include "footfall/mapping/crop.hpp"
 #include "footfall/mapping/depth_to_points.hpp"
 #include "footfall/mapping/empty_map.hpp"
+#include "footfall/mapping/map_output.hpp"
 #include "footfall/mapping/octree_builder.hpp"
 #include "footfall/mapping/plane_segmenter.hpp"
 #include "footfall/mapping/region_splitter.hpp"
@@ -30,15 +30,6 @@ const char* ToString(MapStatus s) {
   }
   return "unknown";
 }
-
-namespace {
-
-double NowUs() {
-  using namespace std::chrono;
-  return duration<double, std::micro>(steady_clock::now().time_since_epoch()).count();
-}
-
-}  // namespace
 
 const char* ToString(MapperBackendKind kind) {
   switch (kind) {
@@ -118,7 +109,7 @@ void TerrainMapper::Process(const DepthFrame& frame, const Eigen::Isometry3d& ba
                             TerrainMap* out) {
   Impl& m = *impl_;
   const MapperOptions& o = m.options;
-  const double t_start = NowUs();
+  const double t_start = MapperNowUs();
   out->frame_seq = ++m.frame_seq;
   out->times = StageTimes{};
   out->counts = MapCounts{};
@@ -135,7 +126,7 @@ void TerrainMapper::Process(const DepthFrame& frame, const Eigen::Isometry3d& ba
   auto finish_empty = [&](MapStatus status, const std::string& why) {
     MakeEmpty(status, why, o, out);
     m.traversable.size = 0;
-    out->times.total_us = NowUs() - t_start;
+    out->times.total_us = MapperNowUs() - t_start;
   };
 
   const std::string frame_problem = frame.Check();
@@ -143,45 +134,45 @@ void TerrainMapper::Process(const DepthFrame& frame, const Eigen::Isometry3d& ba
   const std::string pose_problem = CheckCameraPose(base_T_optical);
   if (!pose_problem.empty()) return finish_empty(MapStatus::kBadPose, pose_problem);
 
-  double t = NowUs();
+  double t = MapperNowUs();
   out->counts.depth = DepthToPoints(frame, base_T_optical, o.min_depth_m, o.max_depth_m, &m.points);
-  out->times.depth_to_points_us = NowUs() - t;
+  out->times.depth_to_points_us = MapperNowUs() - t;
   const DepthConversionStats& ds = out->counts.depth;
   if (ds.valid == 0) return finish_empty(MapStatus::kNoValidDepth, NoValidDepthReason(ds, o));
 
-  t = NowUs();
+  t = MapperNowUs();
   out->counts.cropped_points = CropToRegionOfInterest(m.points, o.roi, &m.cropped);
-  out->times.crop_us = NowUs() - t;
+  out->times.crop_us = MapperNowUs() - t;
   if (m.cropped.size == 0)
     return finish_empty(MapStatus::kNoPointsInRegion, NoPointsInRegionReason(o, ds.valid));
 
-  t = NowUs();
+  t = MapperNowUs();
   m.downsampler.Run(m.cropped, o.roi, o.voxel_size_m, &m.voxels);
-  out->times.downsample_us = NowUs() - t;
+  out->times.downsample_us = MapperNowUs() - t;
   out->counts.voxels = m.voxels.points.size;
 
-  t = NowUs();
+  t = MapperNowUs();
   m.segmenter.Run(m.voxels, o, &m.planes, &m.labels);
-  out->times.segmentation_us = NowUs() - t;
+  out->times.segmentation_us = MapperNowUs() - t;
   out->counts.planes = static_cast<int>(m.planes.size());
   if (m.planes.empty()) return finish_empty(MapStatus::kNoPlanes, NoPlanesReason(o, m.voxels.points.size));
 
-  t = NowUs();
+  t = MapperNowUs();
   RegionSplitStats split;
   SampleFootprint footprint;
   footprint.camera = base_T_optical.translation().cast<float>();
   footprint.inv_focal_px =
       o.splat_sample_footprint ? static_cast<float>(1.0 / frame.intrinsics.fx) : 0.0f;
   m.splitter.Run(m.voxels, m.planes, m.labels, footprint, o, &m.candidates, &split);
-  out->times.region_split_us = NowUs() - t;
+  out->times.region_split_us = MapperNowUs() - t;
   out->counts.region_candidates = static_cast<int>(m.candidates.size());
   out->counts.rejected_small = split.too_small;
   out->counts.rejected_tilted = split.too_tilted;
 
-  t = NowUs();
+  t = MapperNowUs();
   GridBuildStats gs;
   m.grid_builder.Build(m.voxels, m.planes, m.candidates, o, &geo, &m.traversable, &gs);
-  out->times.grid_build_us = NowUs() - t;
+  out->times.grid_build_us = MapperNowUs() - t;
   out->counts.rejected_small += gs.too_small;
   out->counts.rejected_narrow = gs.too_narrow;
   out->counts.forbidden = gs.forbidden;
@@ -189,25 +180,7 @@ void TerrainMapper::Process(const DepthFrame& frame, const Eigen::Isometry3d& ba
   if (geo.regions.empty())
     return finish_empty(MapStatus::kNoSteppableRegion, NoSteppableRegionReason(out->counts, split.components));
 
-  t = NowUs();
-  if (o.build_octree)
-    m.octree.Encode(m.traversable, o.voxel_size_m, &out->octomap_data);
-  else
-    out->octomap_data.clear();
-  out->times.octree_us = NowUs() - t;
-  if (o.keep_traversable_points) {
-    PointSet& tp = out->traversable_points;
-    tp.Reserve(m.traversable.size);
-    std::copy_n(m.traversable.x.begin(), m.traversable.size, tp.x.begin());
-    std::copy_n(m.traversable.y.begin(), m.traversable.size, tp.y.begin());
-    std::copy_n(m.traversable.z.begin(), m.traversable.size, tp.z.begin());
-    tp.size = m.traversable.size;
-  }
-
-  out->status = MapStatus::kOk;
-  out->empty_reason.clear();
-  geo.empty = false;
-  out->times.total_us = NowUs() - t_start;
+  FinishSteppableMap(m.traversable, o, t_start, &m.octree, out);
 }
 
 }  // namespace footfall::mapping

@@ -16,7 +16,6 @@
 #include <pcl/segmentation/sac_segmentation.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
@@ -24,6 +23,7 @@
 
 #include "footfall/mapping/depth_to_points.hpp"
 #include "footfall/mapping/empty_map.hpp"
+#include "footfall/mapping/map_output.hpp"
 #include "footfall/mapping/octree_builder.hpp"
 #include "footfall/mapping/pcl_cloud.hpp"
 #include "footfall/mapping/plane_segmenter.hpp"
@@ -36,11 +36,6 @@ namespace footfall::mapping {
 namespace {
 
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
-
-double NowUs() {
-  using namespace std::chrono;
-  return duration<double, std::micro>(steady_clock::now().time_since_epoch()).count();
-}
 
 }  // namespace
 
@@ -273,7 +268,7 @@ void PclTerrainMapper::Process(const DepthFrame& frame, const Eigen::Isometry3d&
                                TerrainMap* out) {
   Impl& m = *impl_;
   const MapperOptions& o = m.options;
-  const double t_start = NowUs();
+  const double t_start = MapperNowUs();
   out->frame_seq = ++m.frame_seq;
   out->times = StageTimes{};
   out->counts = MapCounts{};
@@ -288,7 +283,7 @@ void PclTerrainMapper::Process(const DepthFrame& frame, const Eigen::Isometry3d&
   auto finish_empty = [&](MapStatus status, const std::string& why) {
     MakeEmpty(status, why, o, out);
     m.traversable.size = 0;
-    out->times.total_us = NowUs() - t_start;
+    out->times.total_us = MapperNowUs() - t_start;
   };
 
   if (const std::string why = frame.Check(); !why.empty()) return finish_empty(MapStatus::kBadFrame, why);
@@ -296,15 +291,15 @@ void PclTerrainMapper::Process(const DepthFrame& frame, const Eigen::Isometry3d&
     return finish_empty(MapStatus::kBadPose, why);
 
   // 1. Depth to points (PCL has no depth-image back-projection for this camera model).
-  double t = NowUs();
+  double t = MapperNowUs();
   out->counts.depth = DepthToPoints(frame, base_T_optical, o.min_depth_m, o.max_depth_m, &m.points);
   ToPclCloud(m.points, m.cloud.get());
-  out->times.depth_to_points_us = NowUs() - t;
+  out->times.depth_to_points_us = MapperNowUs() - t;
   const DepthConversionStats& ds = out->counts.depth;
   if (ds.valid == 0) return finish_empty(MapStatus::kNoValidDepth, NoValidDepthReason(ds, o));
 
   // 2. Crop: pcl::CropBox on the region of interest.
-  t = NowUs();
+  t = MapperNowUs();
   PointFilter* crop = m.crop_override.get();
   if (!crop) {
     m.crop.setMin(Eigen::Vector4f(o.roi.x_min, o.roi.y_min, o.roi.z_min, 1.0f));
@@ -313,12 +308,12 @@ void PclTerrainMapper::Process(const DepthFrame& frame, const Eigen::Isometry3d&
   }
   crop->setInputCloud(m.cloud);
   crop->filter(*m.cropped);
-  out->times.crop_us = NowUs() - t;
+  out->times.crop_us = MapperNowUs() - t;
   out->counts.cropped_points = m.cropped->size();
   if (m.cropped->empty()) return finish_empty(MapStatus::kNoPointsInRegion, NoPointsInRegionReason(o, ds.valid));
 
   // 3. Downsample: pcl::VoxelGrid, one centroid per occupied voxel.
-  t = NowUs();
+  t = MapperNowUs();
   PointFilter* down = m.downsample_override.get();
   if (!down) {
     const float leaf = static_cast<float>(o.voxel_size_m);
@@ -328,33 +323,33 @@ void PclTerrainMapper::Process(const DepthFrame& frame, const Eigen::Isometry3d&
   down->setInputCloud(m.cropped);
   down->filter(*m.down);
   m.IndexVoxels();
-  out->times.downsample_us = NowUs() - t;
+  out->times.downsample_us = MapperNowUs() - t;
   out->counts.voxels = m.down->size();
 
   // 4. RANSAC planes: pcl::SACSegmentation, SACMODEL_PERPENDICULAR_PLANE.
-  t = NowUs();
+  t = MapperNowUs();
   m.SegmentPlanes();
-  out->times.segmentation_us = NowUs() - t;
+  out->times.segmentation_us = MapperNowUs() - t;
   out->counts.planes = static_cast<int>(m.planes.size());
   if (m.planes.empty()) return finish_empty(MapStatus::kNoPlanes, NoPlanesReason(o, m.down->size()));
 
   // 5. One region per stone: pcl::EuclideanClusterExtraction per plane, the angle filter.
-  t = NowUs();
+  t = MapperNowUs();
   RegionSplitStats split;
   SampleFootprint footprint;
   footprint.camera = base_T_optical.translation().cast<float>();
   footprint.inv_focal_px = o.splat_sample_footprint ? static_cast<float>(1.0 / frame.intrinsics.fx) : 0.0f;
   m.ClusterPlanes(footprint, &split);
-  out->times.region_split_us = NowUs() - t;
+  out->times.region_split_us = MapperNowUs() - t;
   out->counts.region_candidates = static_cast<int>(m.candidates.size());
   out->counts.rejected_small = split.too_small;
   out->counts.rejected_tilted = split.too_tilted;
 
   // 6. and 7. as native: the grid, the regions, the octree bytes.
-  t = NowUs();
+  t = MapperNowUs();
   GridBuildStats gs;
   m.grid_builder.Build(m.voxels, m.planes, m.candidates, o, &geo, &m.traversable, &gs);
-  out->times.grid_build_us = NowUs() - t;
+  out->times.grid_build_us = MapperNowUs() - t;
   out->counts.rejected_small += gs.too_small;
   out->counts.rejected_narrow = gs.too_narrow;
   out->counts.forbidden = gs.forbidden + (m.skipped_floor ? 1 : 0);
@@ -362,24 +357,7 @@ void PclTerrainMapper::Process(const DepthFrame& frame, const Eigen::Isometry3d&
   if (geo.regions.empty())
     return finish_empty(MapStatus::kNoSteppableRegion, NoSteppableRegionReason(out->counts, split.components));
 
-  t = NowUs();
-  if (o.build_octree)
-    m.octree.Encode(m.traversable, o.voxel_size_m, &out->octomap_data);
-  else
-    out->octomap_data.clear();
-  out->times.octree_us = NowUs() - t;
-  if (o.keep_traversable_points) {
-    PointSet& tp = out->traversable_points;
-    tp.Reserve(m.traversable.size);
-    std::copy_n(m.traversable.x.begin(), m.traversable.size, tp.x.begin());
-    std::copy_n(m.traversable.y.begin(), m.traversable.size, tp.y.begin());
-    std::copy_n(m.traversable.z.begin(), m.traversable.size, tp.z.begin());
-    tp.size = m.traversable.size;
-  }
-  out->status = MapStatus::kOk;
-  out->empty_reason.clear();
-  geo.empty = false;
-  out->times.total_us = NowUs() - t_start;
+  FinishSteppableMap(m.traversable, o, t_start, &m.octree, out);
 }
 
 std::unique_ptr<MapperBackend> MakeMapperBackend(MapperBackendKind kind, const MapperOptions& options) {
