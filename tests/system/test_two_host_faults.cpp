@@ -252,7 +252,16 @@ TEST_F(TwoHostFaults, LinkCutForTwoSecondsRobotStandsThenWalksOn) {
   const bool stood = WaitFor([&] { return StandingWithPlannerLost(); }, 1.0);
   const unsigned steps_in_cut = Steps() - at_cut;
   ASSERT_TRUE(net_->SetLink(true));
-  EXPECT_TRUE(stood || watcher_->saw_lost()) << "the controller never said it lost its planner" << Logs();
+  // The watcher shares the motion host's namespace, but its DDS traffic may go by the
+  // veth's address, whose link is down during the cut: it may see nothing of the cut, so
+  // the status's planner_lost_count, read after it, is the evidence (the controller's own
+  // log line too).
+  const bool counted = WaitFor([&] {
+    const auto st = watcher_->status();
+    return st && st->planner_lost_count() > 0;
+  }, 5.0);
+  EXPECT_TRUE(stood || watcher_->saw_lost() || counted) << "the controller never said it lost its planner" << Logs();
+  EXPECT_NE(ft::ReadFile(dir_ + "/motion_host1.log").find("planner lost"), std::string::npos) << Logs();
   EXPECT_LE(steps_in_cut, 3u) << "walked on blind";
   ASSERT_TRUE(WaitFor([&] { return watcher_->world()->outcome() != "running"; }, 80)) << Outcome() << Logs();
   std::printf("[fault] link cut 2 s at step %u: %u steps during the cut, %s; outcome %s\n", at_cut, steps_in_cut,
