@@ -6,6 +6,7 @@
 
 #include "footfall/runtime/dds_participant.hpp"
 #include "footfall/runtime/logger.hpp"
+#include "footfall/runtime/periodic_loop.hpp"
 
 namespace footfall::runtime {
 
@@ -73,9 +74,11 @@ bool DdsSendQueue::PopInto(std::shared_ptr<const void>* out, Slot* flags) {
 
 void DdsSendQueue::Run() {
   std::uint64_t reported = 0;  // drops already logged: said here, never on the publisher's thread
+  int priority = 0;
   for (;;) {
     while (sem_wait(&items_) != 0 && errno == EINTR) {
     }
+    FollowRealtimeRelayPriority(&priority);
     // Read before draining: once stop is seen, every Push happened before it (the queue is
     // being destroyed), so this drain sends them all. Checked after the drain instead, a
     // Push landing between the drain's end and the check would be lost (a test found it).

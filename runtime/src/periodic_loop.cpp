@@ -6,6 +6,8 @@
 #include <sys/prctl.h>
 #include <time.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -122,6 +124,20 @@ thread_local bool t_on_realtime_loop = false;
 
 bool OnRealtimeThread() { return t_on_realtime_loop; }
 
+namespace {
+std::atomic<int> g_relay_priority{0};  // highest granted SCHED_FIFO loop priority - 1
+}  // namespace
+
+void FollowRealtimeRelayPriority(int* applied) {
+  const int p = g_relay_priority.load(std::memory_order_relaxed);
+  if (p == *applied) return;
+  sched_param sp{};
+  sp.sched_priority = p;
+  // Refused (no CAP_SYS_NICE) it stays a normal thread; recorded either way, tried once.
+  pthread_setschedparam(pthread_self(), p > 0 ? SCHED_FIFO : SCHED_OTHER, &sp);
+  *applied = p;
+}
+
 void PeriodicLoop::ThreadMain() {
   pthread_setname_np(pthread_self(), name_.substr(0, 15).c_str());
   // Asked for, granted or not: code on this thread keeps to the real-time rules either way,
@@ -142,6 +158,10 @@ void PeriodicLoop::ThreadMain() {
     const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &p);
     if (rc == 0) {
       realtime_granted_ = true;
+      const int relay = std::max(1, options_.priority - 1);
+      int seen = g_relay_priority.load();
+      while (seen < relay && !g_relay_priority.compare_exchange_weak(seen, relay)) {
+      }
     } else {
       logger_->warn("SCHED_FIFO priority {} refused ({}): running with normal scheduling; "
                     "grant CAP_SYS_NICE or an rtprio limit for real-time timing",

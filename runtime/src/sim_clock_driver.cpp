@@ -1,5 +1,7 @@
 #include "footfall/runtime/sim_clock_driver.hpp"
 
+#include "footfall/runtime/periodic_loop.hpp"
+
 #include <pthread.h>
 
 #include <cerrno>
@@ -32,9 +34,11 @@ void SimClockDriver::Offer(Time t) {
 }
 
 void SimClockDriver::Run() {
+  int priority = 0;
   for (;;) {
     while (sem_wait(&wake_) != 0 && errno == EINTR) {
     }
+    FollowRealtimeRelayPriority(&priority);
     const bool stopping = stop_.load(std::memory_order_acquire);
     // Cleared before the time is read: an Offer after this point posts again, so the
     // newest time is never left unapplied.

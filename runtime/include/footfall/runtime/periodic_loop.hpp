@@ -24,6 +24,13 @@ namespace footfall::runtime {
 /// takes no blocking lock shared with normal threads (Diagnostics defers instead).
 bool OnRealtimeThread();
 
+/// The threads that carry a real-time loop's hand-offs (DdsSendQueue senders, the
+/// SimClockDriver) call this when they wake: once a SCHED_FIFO loop of priority P runs in
+/// the process, it moves the calling thread to SCHED_FIFO P - 1, so work the tick hands off
+/// waits behind no normal-priority thread on a loaded machine (they only move data and
+/// post). `applied` is the caller's record of what it set (start it at 0).
+void FollowRealtimeRelayPriority(int* applied);
+
 struct RealtimeOptions {
   bool sched_fifo = false;  ///< request SCHED_FIFO; a warning, not an error, if refused
   int priority = 80;        ///< SCHED_FIFO priority, 1..99
