@@ -11,6 +11,7 @@
 #include "footfall/sim/scenario.hpp"
 #include "robot_component.hpp"
 #include "scenario_run.hpp"
+#include "vision_host_process.hpp"
 
 namespace fs = footfall::sim;
 
@@ -153,3 +154,29 @@ TEST(Scenarios, RealTimeGraphRunsTheRobotLoopAndThePipeline) {
   EXPECT_GT(robot->commands_applied(), 50u);
   EXPECT_EQ(robot->commands_rejected(), 0u);
 }
+
+namespace {
+
+// The vision host of --two-host runs a graph file the runner writes: the runner's --param
+// values must be in it, not only in the in-process motion host (they were dropped).
+TEST(TwoHostGraphFile, CarriesTheRunnersParamsIntoTheVisionHost) {
+  const std::string out = ::testing::TempDir() + "/vision_graph_params.yaml";
+  footfall::runtime::DdsOptions dds;
+  dds.domain_id = 77;
+  footfall::sim::WriteGraphWithDds(FOOTFALL_SOURCE_DIR "/launch_configs/default.yaml", dds, out,
+                                   {{"footstep_planner.pose_extrapolation_s", "0.012"},
+                                    {"footstep_planner.time_budget_us", "2500"}});
+  const auto cfg = footfall::runtime::LoadLaunchConfig(out);
+  const footfall::runtime::NodeConfig* planner = nullptr;
+  for (const auto& c : cfg.containers)
+    for (const auto& n : c.nodes)
+      if (n.name == "footstep_planner") planner = &n;
+  ASSERT_NE(planner, nullptr);
+  ASSERT_TRUE(planner->parameters.Has("pose_extrapolation_s"));
+  ASSERT_TRUE(planner->parameters.Has("time_budget_us"));
+  EXPECT_EQ(cfg.dds.domain_id, 77);
+  EXPECT_DOUBLE_EQ(planner->parameters.Get<double>("footstep_planner", "pose_extrapolation_s", 0.0, {}), 0.012);
+  EXPECT_EQ(planner->parameters.Get<int>("footstep_planner", "time_budget_us", 0, {}), 2500) << "an existing entry is replaced";
+}
+
+}  // namespace

@@ -249,7 +249,7 @@ ScenarioRunResult RunScenario(const ScenarioRunOptions& in_options) {
       two.discovery_server = std::make_unique<ChildHost>(cmd, fmt::format("{}/discovery_server_{}.log", dir, r.seed));
     }
     const std::string vision_graph = fmt::format("{}/vision_host_graph_{}.yaml", dir, r.seed);
-    WriteGraphWithDds(options.graph_path, dds, vision_graph);
+    WriteGraphWithDds(options.graph_path, dds, vision_graph, options.params);
     cfg.dds = dds;
     cfg.dds_enabled = true;
     r.mode = fmt::format("two-host ({}, {} discovery)", two.net ? "two network namespaces" : "loopback", options.discovery);

@@ -8,12 +8,51 @@
 
 #include <chrono>
 #include <fstream>
+#include <map>
 #include <stdexcept>
 #include <thread>
 
 namespace footfall::sim {
 
-void WriteGraphWithDds(const std::string& graph_path, const runtime::DdsOptions& dds, const std::string& out_path) {
+namespace {
+
+// Sets `component.param` = text in every composable_node named `component` (added to its
+// param list when missing), so the vision host runs with the runner's --param too.
+void SetNodeParams(YAML::Node launch, const std::map<std::string, std::string>& params) {
+  for (const auto& [key, text] : params) {
+    const auto dot = key.find('.');
+    if (dot == std::string::npos) continue;  // refused earlier, by the in-process graph
+    const std::string component = key.substr(0, dot), name = key.substr(dot + 1);
+    for (std::size_t i = 0; i < launch.size(); ++i) {
+      YAML::Node nodes = launch[i]["node_container"] ? launch[i]["node_container"]["composable_node"] : YAML::Node();
+      if (!nodes || !nodes.IsSequence()) continue;
+      for (std::size_t k = 0; k < nodes.size(); ++k) {
+        YAML::Node node = nodes[k];
+        if (!node["name"] || node["name"].as<std::string>() != component) continue;
+        if (!node["param"]) node["param"] = YAML::Node(YAML::NodeType::Sequence);
+        YAML::Node list = node["param"];
+        bool set = false;
+        for (std::size_t j = 0; j < list.size(); ++j) {
+          if (list[j]["name"] && list[j]["name"].as<std::string>() == name) {
+            list[j]["value"] = text;
+            set = true;
+          }
+        }
+        if (!set) {
+          YAML::Node entry;
+          entry["name"] = name;
+          entry["value"] = text;
+          list.push_back(entry);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void WriteGraphWithDds(const std::string& graph_path, const runtime::DdsOptions& dds, const std::string& out_path,
+                       const std::map<std::string, std::string>& params) {
   YAML::Node root = YAML::LoadFile(graph_path);
   YAML::Node launch = root["launch"];
   if (!launch || !launch.IsSequence()) throw std::runtime_error(graph_path + ": no `launch:` list");
@@ -44,8 +83,11 @@ void WriteGraphWithDds(const std::string& graph_path, const runtime::DdsOptions&
     entry["dds"] = d;
     launch.push_back(entry);
   }
+  SetNodeParams(launch, params);
   std::ofstream out(out_path);
-  out << "# Written by footfall scenario --two-host from " << graph_path << " (only `dds` changed)\n" << root << "\n";
+  out << "# Written by footfall scenario --two-host from " << graph_path
+      << (params.empty() ? " (only `dds` changed)" : " (`dds` changed, and the runner's --param values set)") << "\n"
+      << root << "\n";
   if (!out) throw std::runtime_error("cannot write " + out_path);
 }
 

@@ -7,6 +7,7 @@
 
 #include <sys/types.h>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -16,8 +17,11 @@
 namespace footfall::sim {
 
 /// Writes `graph_path` with its `dds` entry replaced by `dds` (YAML, comments dropped) to
-/// `out_path`. Throws std::runtime_error naming the file when it cannot.
-void WriteGraphWithDds(const std::string& graph_path, const runtime::DdsOptions& dds, const std::string& out_path);
+/// `out_path`, and each `component.param` of `params` (the runner's --param) set in that
+/// component's param list, so both hosts run what the command line said. Throws
+/// std::runtime_error naming the file when it cannot.
+void WriteGraphWithDds(const std::string& graph_path, const runtime::DdsOptions& dds, const std::string& out_path,
+                       const std::map<std::string, std::string>& params = {});
 
 class ChildHost {
  public:
