@@ -1,8 +1,9 @@
 # The scenario runner: `footfall scenario FILE` (the footfall tool runs footfall-scenario).
-add_library(footfall_scenario_runner STATIC scenario_run.cpp scenario_graph_args.cpp vision_host_process.cpp scenario_report.cpp)
+add_library(footfall_scenario_runner STATIC scenario_run.cpp scenario_graph_args.cpp vision_host_process.cpp scenario_report.cpp
+  scenario_video.cpp)
 target_include_directories(footfall_scenario_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(footfall_scenario_runner
-  PUBLIC footfall_runtime footfall_sim footfall_sim_components footfall_msg_conversion
+  PUBLIC footfall_runtime footfall_sim footfall_sim_components footfall_msg_conversion footfall_viz
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs)
 add_executable(footfall-scenario footfall_scenario.cpp)
 target_link_libraries(footfall-scenario PRIVATE footfall_scenario_runner footfall_bag CLI11::CLI11)

@@ -21,6 +21,7 @@
 #include "footfall/sim/scenario.hpp"
 #include "scenario_report.hpp"
 #include "scenario_run.hpp"
+#include "scenario_video.hpp"
 
 namespace {
 
@@ -138,6 +139,10 @@ int main(int argc, char** argv) {
   app.add_option("--domain", o.domain_id, "DDS domain with --dds")->check(CLI::Range(0, 232));
   std::string record_path;
   app.add_option("--record", record_path, "record every DDS topic of the runs into this MCAP file (implies --dds)");
+  bool video = false;
+  app.add_flag("--video", video,
+               "render each trial into trial_<seed>.mp4 in the --report folder (or here): MuJoCo's renderer, offscreen, "
+               "640x480 at 30 fps, lock step only (docs/watching.md)");
   std::string log_level = "warn";
   app.add_option("--log-level", log_level,
                  "lowest level the terminal shows (trace, debug, info, warn, error, off); every line goes to "
@@ -218,6 +223,8 @@ int main(int argc, char** argv) {
           WaitForRecorder(*recorder);
         };
         log->info("trial {} of {}: {} (trial index {})", i + 1, trials, f, o.trial);
+        if (video)
+          o.video_path = footfall::sim::VideoPath(report_dir, footfall::sim::LoadScenario(f).seed + static_cast<std::uint64_t>(o.trial));
         runs.push_back(footfall::sim::RunScenario(o));
         o.dump_params_path.clear();
         if (o.dry_run) return 0;
@@ -227,6 +234,14 @@ int main(int argc, char** argv) {
         c.successes += r.outcome == "success";
         ++outcomes[r.outcome];
         log->info("{}", TrialLine(i + 1, r));
+        if (!r.video_path.empty()) {
+          const double trial_s = r.wall_time_s - r.video_s;
+          const std::string line = fmt::format("video: {} ({} frames, {}; rendering {:.1f} s = {:.2f}x the trial's {:.1f} s)",
+                                               r.video_path, r.video_frames, r.video_codec, r.video_s,
+                                               trial_s > 0 ? r.video_s / trial_s : 0.0, trial_s);
+          log->info("{}", line);
+          if (!folder) fmt::print("{}\n", line);
+        }
         if (!folder) {
           fmt::print("{}\n", TrialLine(i + 1, r));
         } else if (trials == 1) {

@@ -181,6 +181,11 @@ std::string ScenarioReportJson(const std::vector<ScenarioRunResult>& runs) {
                          {"sim_time_s", r.sim_time_s},
                          {"wall_time_s", r.wall_time_s},
                          {"zmp_rms_m", {std::sqrt(zx / n), std::sqrt(zy / n)}}});
+    if (!r.video_path.empty())
+      j["runs"].back()["video"] = {{"file", std::filesystem::path(r.video_path).filename().string()},
+                                   {"frames", r.video_frames},
+                                   {"codec", r.video_codec},
+                                   {"render_s", r.video_s}};
   }
   // One entry per course (scenario): trials, successes and each outcome.
   j["courses"] = nlohmann::json::array();

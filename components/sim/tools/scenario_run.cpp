@@ -19,6 +19,7 @@
 #include "footfall/sim/scenario.hpp"
 #include "netns_pair.hpp"
 #include "robot_component.hpp"
+#include "scenario_video.hpp"
 #include "vision_host_process.hpp"
 
 namespace footfall::sim {
@@ -220,6 +221,9 @@ ScenarioRunResult RunScenario(const ScenarioRunOptions& in_options) {
   cfg.dds_enabled = options.dds;
   cfg.dds.domain_id = options.domain_id;
   TwoHostSetup two;
+  if (!options.video_path.empty() && options.realtime)
+    throw fr::LaunchConfigError("--video renders in lock step only (free-running, the robot's state belongs to its real-time "
+                                "thread); drop --realtime/--two-host");
   if (options.two_host && options.dry_run) throw fr::LaunchConfigError("--dry-run builds one process's graph; drop --two-host");
   if (options.dry_run) cfg.dds_enabled = false;  // nothing runs: nobody needs to see it
   if (options.two_host) {
@@ -303,6 +307,24 @@ ScenarioRunResult RunScenario(const ScenarioRunOptions& in_options) {
       throw std::runtime_error(fmt::format("the vision host did not join within 30 s ({}); its log: {}",
                                            two.vision->running() ? "still running" : "it exited", r.vision_host_log));
   }
+  // The video's GL context is made on this thread, which runs the lock-step loop.
+  std::unique_ptr<viz::TrialVideo> video;
+  if (!options.video_path.empty()) {
+    video = std::make_unique<viz::TrialVideo>(options.video_path, robot->robot().model(), options.video);
+    r.video_path = options.video_path;
+    r.video_codec = video->codec();
+    // Where stepping is forbidden the floor is drawn dark, so the stones stand out.
+    if (scenario.forbidden_ground) video->SetGeomRgba("floor", {0.22f, 0.2f, 0.2f, 1.0f});
+  }
+  auto frame = [&](const std::string& outcome) {
+    const SimRobot& sim = robot->robot();
+    const auto marks = VideoFootMarks(r.planned, robot->touchdowns().touchdowns());
+    const auto caption = VideoCaption(scenario.name, r.seed, sim.time(), robot->touchdowns().steps(), outcome);
+    if (outcome == "running")
+      video->AddFrame(sim.data(), sim.truth().pelvis.translation(), marks, caption);
+    else
+      video->Hold(sim.data(), marks, caption, 1.0);  // the verdict, for a second
+  };
   if (options.on_setup) options.on_setup(r);
   const auto wall0 = std::chrono::steady_clock::now();
   const double start_x = robot->robot().truth().pelvis.translation().x();
@@ -322,6 +344,7 @@ ScenarioRunResult RunScenario(const ScenarioRunOptions& in_options) {
         graph.context().executor().RunUntilIdle();
         const SimRobot& sim = robot->robot();
         if (robot->event_times().size() > events_seen) observer.OnEvent(robot->event_times()[events_seen++]);
+        if (video && video->Due(sim.time())) frame("running");
         const Verdict& v = robot->verdict();  // the robot judges its own run each period
         if (const char* w = sim.physics_warning()) {
           r.outcome = "error";
@@ -358,6 +381,17 @@ ScenarioRunResult RunScenario(const ScenarioRunOptions& in_options) {
   } catch (const std::exception& e) {
     r.outcome = "error";
     r.reason = e.what();
+  }
+  if (video) {
+    try {
+      frame(r.outcome + (r.reason.empty() ? "" : ": " + r.reason));
+      video->Close();
+    } catch (const std::exception& e) {
+      if (r.outcome != "error") r.reason = std::string("the video failed: ") + e.what();
+      r.outcome = "error";
+    }
+    r.video_frames = video->frames();
+    r.video_s = video->seconds();
   }
   if (options.progress) fr::EndProgress();
   graph.Stop();

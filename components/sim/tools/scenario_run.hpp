@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "footfall/sim/judge.hpp"
+#include "footfall/viz/trial_video.hpp"
 #include "scenario_graph_args.hpp"
 #include "footfall/sim/touchdown_recorder.hpp"
 
@@ -44,6 +45,9 @@ struct ScenarioRunOptions {
   /// Extra parameters, "component.param" -> YAML scalar text, applied over the config's.
   std::map<std::string, std::string> params;
   bool progress = true;         ///< a progress line on stderr
+  /// Lock step only: render the trial into this .mp4 (docs/watching.md); "" = no video.
+  std::string video_path;
+  viz::VideoOptions video;      ///< size, rate, camera and encoder of the video
   /// Called once the graph is built, before it starts, with the result's setup fields
   /// (scenario, seed, mode, graph_args, vision_host_command) filled in.
   std::function<void(const ScenarioRunResult&)> on_setup;
@@ -92,6 +96,11 @@ struct ScenarioRunResult {
   TimeSeries series;
   std::vector<Box> boxes;        ///< terrain at the end of the run
   std::vector<Box> boxes_start;  ///< terrain at the start (differs where an event moved a stone)
+  /// --video: the file, its frames, the encoder, and the wall time spent on it (s; part of
+  /// wall_time_s).
+  std::string video_path, video_codec;
+  int video_frames = 0;
+  double video_s = 0;
 };
 
 /// Runs one trial. Throws only for a bad scenario or graph (with the file's message);
