@@ -2,7 +2,7 @@
 if(FOOTFALL_BUILD_BENCHMARKS OR FOOTFALL_BUILD_TESTS)
   add_subdirectory(bench/common)
 endif()
-foreach(area runtime sim viz mapping planning control components system terrain bag)
+foreach(area runtime sim viz mapping planning control components system terrain bag bridge)
   string(TOUPPER ${area} AREA)
   if(DEFINED FOOTFALL_WITH_${AREA} AND NOT FOOTFALL_WITH_${AREA})
     continue()

@@ -1,0 +1,62 @@
+// `footfall bridge`: every DDS topic of a domain, live, to Foxglove. Topics are discovered
+// as they appear (as `footfall bag record` finds them), each advertised as a channel with
+// its ROS 2 name and type and the ros2idl schema generated from idl/ (the bag writer's
+// schema code), and every sample forwarded as the CDR bytes that arrived. Clients may
+// publish only on the topics the options allow; their CDR bytes go out as they came.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "footfall/bridge/foxglove_server.hpp"
+#include "footfall/runtime/dds_inspector.hpp"
+#include "footfall/runtime/dds_participant.hpp"
+#include "footfall/runtime/idl_schema.hpp"
+
+namespace footfall::bridge {
+
+struct DdsBridgeOptions {
+  runtime::DdsOptions dds;
+  FoxgloveServerOptions server;
+  double discovery_period_s = 0.2;  ///< how often new topics are looked for, s (> 0)
+  int reader_depth = 10;            ///< keep-last depth of each reader (>= 1)
+};
+
+class DdsBridge {
+ public:
+  /// Listens and starts discovering. @throws std::invalid_argument (options),
+  /// std::runtime_error (cannot listen; DDS).
+  explicit DdsBridge(const DdsBridgeOptions& options);
+  ~DdsBridge();
+
+  std::uint16_t port() const { return server_->port(); }
+  FoxgloveServerStats stats() const { return server_->stats(); }
+  /// Topics advertised so far, and "topic: reason" for those that could not be.
+  std::vector<std::string> topics() const;
+  std::vector<std::string> skipped() const;
+
+ private:
+  void DiscoverLoop();
+  void Bridge(const runtime::DiscoveredTopic& t);
+  void OnClientMessage(const ClientChannel& channel, const std::uint8_t* data, std::size_t size);
+
+  DdsBridgeOptions options_;
+  runtime::IdlSchema schema_;
+  std::unique_ptr<FoxgloveServer> server_;
+  std::unique_ptr<runtime::DdsParticipant> participant_;
+  std::unique_ptr<runtime::DdsInspector> inspector_;
+
+  mutable std::mutex mutex_;
+  std::map<std::string, std::unique_ptr<runtime::DdsReader>> readers_;  // by ROS topic
+  std::vector<std::string> skipped_;
+  std::map<std::string, std::unique_ptr<runtime::DdsWriter>> writers_;  // client publishing, by topic
+
+  std::atomic<bool> stop_{false};
+  std::thread discover_thread_;
+};
+
+}  // namespace footfall::bridge

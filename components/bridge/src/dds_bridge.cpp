@@ -1,0 +1,125 @@
+#include "footfall/bridge/dds_bridge.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+
+#include "footfall/bag/raw_dds.hpp"
+#include "footfall/bag/ros2_conventions.hpp"
+#include "footfall/runtime/logger.hpp"
+
+namespace footfall::bridge {
+
+namespace bag = footfall::bag;
+
+DdsBridge::DdsBridge(const DdsBridgeOptions& options) : options_(options), schema_(runtime::IdlSchema::BuiltIn()) {
+  if (!(options_.discovery_period_s > 0)) throw std::invalid_argument("bridge: discovery period must be > 0 s");
+  if (options_.reader_depth < 1) throw std::invalid_argument("bridge: reader depth must be >= 1");
+  server_ = std::make_unique<FoxgloveServer>(
+      options_.server, [this](const ClientChannel& c, const std::uint8_t* data, std::size_t size) { OnClientMessage(c, data, size); });
+  runtime::DdsOptions dds = options_.dds;
+  dds.participant_name = "footfall_bridge";
+  participant_ = std::make_unique<runtime::DdsParticipant>(dds);
+  inspector_ = std::make_unique<runtime::DdsInspector>(options_.dds);
+  discover_thread_ = std::thread([this] { DiscoverLoop(); });
+}
+
+DdsBridge::~DdsBridge() {
+  stop_ = true;
+  discover_thread_.join();
+  // Readers first: no sample may reach the server once it is gone.
+  std::lock_guard<std::mutex> lock(mutex_);
+  readers_.clear();
+  writers_.clear();
+}
+
+std::vector<std::string> DdsBridge::topics() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<std::string> t;
+  for (const auto& [name, r] : readers_) t.push_back(name);
+  return t;
+}
+
+std::vector<std::string> DdsBridge::skipped() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return skipped_;
+}
+
+void DdsBridge::DiscoverLoop() {
+  while (!stop_) {
+    for (const auto& t : inspector_->Topics()) {
+      if (t.writers == 0 || t.ros_name.empty() || t.ros_name[0] != '/') continue;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (readers_.count(t.ros_name)) continue;
+        if (std::any_of(skipped_.begin(), skipped_.end(), [&](const std::string& s) { return s.rfind(t.ros_name + ":", 0) == 0; }))
+          continue;
+      }
+      Bridge(t);
+    }
+    std::this_thread::sleep_for(std::chrono::duration<double>(options_.discovery_period_s));
+  }
+}
+
+void DdsBridge::Bridge(const runtime::DiscoveredTopic& t) {
+  ServerChannel c;
+  c.topic = t.ros_name;
+  c.schema_name = bag::RosTypeName(t.type_name);
+  try {
+    c.schema = bag::Ros2IdlSchema(schema_, t.type_name);
+  } catch (const std::exception& e) {
+    // Foxglove cannot decode CDR without a schema: say why instead of advertising noise.
+    std::lock_guard<std::mutex> lock(mutex_);
+    skipped_.push_back(fmt::format("{}: type '{}' has no IDL here ({})", t.ros_name, t.type_name, e.what()));
+    return;
+  }
+  // As the recorder does: ask for what every publisher offers, so the reader matches them
+  // all and a latched sample published before the bridge started arrives too.
+  bool all_reliable = true, all_transient = true;
+  for (const auto& e : t.endpoints) {
+    if (!e.writer) continue;
+    all_reliable = all_reliable && e.reliable;
+    all_transient = all_transient && e.transient_local;
+  }
+  runtime::QosProfile qos;
+  qos.reliability = all_reliable ? runtime::Reliability::kReliable : runtime::Reliability::kBestEffort;
+  qos.durability = all_reliable && all_transient ? runtime::Durability::kTransientLocal : runtime::Durability::kVolatile;
+  qos.depth = options_.reader_depth;
+  try {
+    const std::uint32_t channel = server_->AddChannel(c);
+    FoxgloveServer* server = server_.get();
+    auto reader = participant_->CreateReader(
+        t.ros_name, t.type_name, bag::RawTypeFactory(t.type_name), qos, [] { return std::make_shared<bag::RawSample>(); },
+        [server, channel](std::shared_ptr<void> sample, const runtime::MessageInfo& info) {
+          const auto& raw = *std::static_pointer_cast<bag::RawSample>(sample);
+          server->Publish(channel, static_cast<std::uint64_t>(info.reception_timestamp_ns), raw.data(), raw.size());
+        });
+    std::lock_guard<std::mutex> lock(mutex_);
+    readers_[t.ros_name] = std::move(reader);
+  } catch (const std::exception& e) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    skipped_.push_back(fmt::format("{}: {}", t.ros_name, e.what()));
+  }
+}
+
+void DdsBridge::OnClientMessage(const ClientChannel& channel, const std::uint8_t* data, std::size_t size) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = writers_.find(channel.topic);
+  if (it == writers_.end()) {
+    std::string dds_type;
+    try {
+      dds_type = bag::DdsTypeName(channel.schema_name);
+    } catch (const std::invalid_argument& e) {
+      runtime::GetLogger("bridge")->warn("client message on {} not published: {}", channel.topic, e.what());
+      return;
+    }
+    it = writers_.emplace(channel.topic, participant_->CreateWriter(channel.topic, dds_type, bag::RawTypeFactory(dds_type),
+                                                                    runtime::QosProfile::Reliable(10)))
+             .first;
+  }
+  const bag::RawSample sample(data, data + size);
+  it->second->Write(&sample);
+}
+
+}  // namespace footfall::bridge
