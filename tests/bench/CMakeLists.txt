@@ -9,4 +9,5 @@ endforeach()
 # MCAP bags need only the runtime (components/bag).
 if(FOOTFALL_WITH_RUNTIME)
   include(${CMAKE_CURRENT_SOURCE_DIR}/bench_bag.cmake)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/bench_bridge.cmake)  # the Foxglove bridge (components/bridge)
 endif()

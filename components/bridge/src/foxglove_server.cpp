@@ -305,6 +305,9 @@ class Session : public std::enable_shared_from_this<Session> {
 void FoxgloveServer::Impl::Accept() {
   acceptor.async_accept([this](beast::error_code ec, tcp::socket socket) {
     if (ec) return;  // the acceptor closed: shutting down
+    // Messages are small and should leave now: Nagle's algorithm held 16 KiB ones ~4 ms.
+    beast::error_code ignored;
+    socket.set_option(tcp::no_delay(true), ignored);
     std::make_shared<Session>(std::move(socket), this)->Start();
     Accept();
   });
