@@ -317,7 +317,8 @@ int main(int argc, char** argv) {
   CLI::App app{"footfall: perceptive humanoid locomotion over uneven terrain, as a component graph over DDS"};
   app.require_subcommand(1);
   app.footer("More: footfall scenario FILE [--trials N] [--report DIR] ... (see footfall scenario --help)\n"
-             "      footfall bag record|info|play|recover ... (MCAP bags; see footfall bag --help)");
+             "      footfall bag record|info|play|recover ... (MCAP bags; see footfall bag --help)\n"
+             "      footfall bridge [--port 8765] ... (the graph live in Foxglove; see footfall bridge --help)");
 
   RunFlags rf;
   auto* run = app.add_subcommand("run", "run the containers of a launch config in this process");
