@@ -4,6 +4,6 @@ footfall_add_gtest(NAME test_foxglove_protocol SOURCES test_foxglove_protocol.cp
 footfall_add_gtest(NAME test_foxglove_server SOURCES test_foxglove_server.cpp LIBS footfall_foxglove nlohmann_json::nlohmann_json)
 if(TARGET footfall_bridge)
   footfall_add_gtest(NAME test_foxglove_client SOURCES test_foxglove_client.cpp
-                     LIBS footfall_bridge nlohmann_json::nlohmann_json fmt::fmt TIMEOUT 300)
+                     LIBS footfall_bridge footfall_msgs nlohmann_json::nlohmann_json fmt::fmt TIMEOUT 300)
   target_include_directories(test_foxglove_client PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime/fixtures)
 endif()

@@ -2,12 +2,14 @@
 // FoxgloveClient from the npm registry (with Foxglove's ros2idl parser and CDR reader),
 // installed into a scratch folder of the build tree. It lists the channels with their
 // schemas, subscribes to /planning/footsteps and receives a plan whose bytes decode to what
-// was published. Skipped, with the reason, where node or npm is missing or the registry
-// cannot be reached. DDS domain 67.
+// was published, and /tf made from /sim/world, decoded by the same reader. Skipped, with
+// the reason, where node or npm is missing or the registry cannot be reached. DDS domain 67.
 #include <fastdds/rtps/common/SerializedPayload.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -70,8 +72,10 @@ class Planner : public fr::Component {
  public:
   explicit Planner(const fr::ComponentOptions& o) : Component(o) {
     plans = create_publisher<footfall::msg::FootstepPlan>("/planning/footsteps", fr::QosProfile::Reliable(10));
+    world = create_publisher<footfall::msg::WorldState>("/sim/world", fr::QosProfile::Reliable(4));
   }
   std::shared_ptr<fr::Publisher<footfall::msg::FootstepPlan>> plans;
+  std::shared_ptr<fr::Publisher<footfall::msg::WorldState>> world;
 };
 
 }  // namespace
@@ -99,16 +103,31 @@ TEST(FoxgloveClient, ListsChannelsSubscribesAndDecodesAPlan) {
   // The same plan over and over, until the client has one (it connects, discovers and
   // subscribes in its own time).
   const footfall::msg::FootstepPlan plan = footfall::test::MakePlan(42);
+  footfall::msg::WorldState world;
+  world.header().frame_id("world");
+  world.header().stamp().sec(12);
+  world.header().stamp().nanosec(500);
+  world.pelvis().position().x(1.25);
+  world.pelvis().position().z(0.77);
+  world.pelvis().orientation().z(std::sin(0.25));
+  world.pelvis().orientation().w(std::cos(0.25));
+  world.left_foot().position().y(0.1);
+  world.left_foot().orientation().w(1);
+  world.right_foot().position().y(-0.1);
+  world.right_foot().orientation().w(1);
+  world.camera().orientation().w(1);
+  world.outcome("running");
   std::atomic<bool> done{false};
   std::thread publisher([&] {
     while (!done) {
       planner.plans->Publish(plan);
+      planner.world->Publish(world);
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
   });
   int code = 0;
   const std::string out = Shell("cd '" + npm + "' && node foxglove_client.mjs ws://127.0.0.1:" + std::to_string(bridge.port()) +
-                                    " /planning/footsteps 2>&1",
+                                    " /planning/footsteps /tf 2>&1",
                                 &code);
   done = true;
   publisher.join();
@@ -125,6 +144,9 @@ TEST(FoxgloveClient, ListsChannelsSubscribesAndDecodesAPlan) {
     EXPECT_GT(c["schemaLength"].get<int>(), 100);
   }
   EXPECT_TRUE(found) << out;
+  const auto tf_channel = std::find_if(j["channels"].begin(), j["channels"].end(), [](const auto& c) { return c["topic"] == "/tf"; });
+  ASSERT_NE(tf_channel, j["channels"].end()) << out;
+  EXPECT_EQ((*tf_channel)["schemaName"], "tf2_msgs/msg/TFMessage");
 
   // The bytes are the CDR of the plan (encapsulation header included), and Foxglove's
   // reader decodes them to its fields.
@@ -133,10 +155,26 @@ TEST(FoxgloveClient, ListsChannelsSubscribesAndDecodesAPlan) {
   ASSERT_TRUE(type.serialize(const_cast<footfall::msg::FootstepPlan*>(&plan), &payload));
   std::string hex;
   for (std::uint32_t i = 0; i < payload.length; ++i) hex += fmt::format("{:02x}", payload.data[i]);
-  EXPECT_EQ(j["hex"], hex);
-  const auto& d = j["decoded"];
+  EXPECT_EQ(j["messages"]["/planning/footsteps"]["hex"], hex);
+  const auto& d = j["messages"]["/planning/footsteps"]["decoded"];
   EXPECT_EQ(d["request_seq"], 42);
   EXPECT_EQ(d["reason"], "plan 42");
   EXPECT_EQ(d["header"]["frame_id"], "stance_foot");
   EXPECT_EQ(d["steps"].size(), plan.steps().size());
+
+  // /tf: world -> pelvis, left_foot, right_foot, camera_optical, at the world's stamp.
+  const auto& tf = j["messages"]["/tf"]["decoded"]["transforms"];
+  ASSERT_EQ(tf.size(), 4u) << out;
+  EXPECT_EQ(tf[0]["header"]["frame_id"], "world");
+  EXPECT_EQ(tf[0]["header"]["stamp"]["sec"], 12);
+  EXPECT_EQ(tf[0]["header"]["stamp"]["nsec"], 500);  // Foxglove reads builtin_interfaces/Time as {sec, nsec}
+  EXPECT_EQ(tf[0]["child_frame_id"], "pelvis");
+  EXPECT_EQ(tf[0]["transform"]["translation"]["x"], 1.25);
+  EXPECT_EQ(tf[0]["transform"]["translation"]["z"], 0.77);
+  EXPECT_EQ(tf[0]["transform"]["rotation"]["z"], std::sin(0.25));
+  EXPECT_EQ(tf[0]["transform"]["rotation"]["w"], std::cos(0.25));
+  EXPECT_EQ(tf[1]["child_frame_id"], "left_foot");
+  EXPECT_EQ(tf[1]["transform"]["translation"]["y"], 0.1);
+  EXPECT_EQ(tf[2]["child_frame_id"], "right_foot");
+  EXPECT_EQ(tf[3]["child_frame_id"], "camera_optical");
 }

@@ -5,13 +5,47 @@
 #include <algorithm>
 #include <chrono>
 
+#include <fastdds/rtps/common/SerializedPayload.h>
+
+#include <cstring>
+
 #include "footfall/bag/raw_dds.hpp"
+#include "footfall/bridge/tf_message.hpp"
+#include "footfall_msgs/types.hpp"
 #include "footfall/bag/ros2_conventions.hpp"
 #include "footfall/runtime/logger.hpp"
 
 namespace footfall::bridge {
 
 namespace bag = footfall::bag;
+
+namespace {
+
+constexpr const char* kWorldType = "footfall::msg::dds_::WorldState_";
+
+StampedTransform FromPose(const footfall::msg::WorldState& w, const std::string& child, const geometry_msgs::msg::Pose& p) {
+  StampedTransform t;
+  t.sec = w.header().stamp().sec();
+  t.nanosec = w.header().stamp().nanosec();
+  t.parent = w.header().frame_id().empty() ? "world" : w.header().frame_id();
+  t.child = child;
+  t.translation = {p.position().x(), p.position().y(), p.position().z()};
+  t.rotation = {p.orientation().x(), p.orientation().y(), p.orientation().z(), p.orientation().w()};
+  return t;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> WorldTfCdr(const std::uint8_t* data, std::size_t size) {
+  footfall::msg::dds_::WorldState_PubSubType type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(size));
+  std::memcpy(payload.data, data, size);
+  payload.length = static_cast<std::uint32_t>(size);
+  footfall::msg::WorldState w;
+  if (!type.deserialize(&payload, &w)) return {};
+  return TfMessageCdr({FromPose(w, "pelvis", w.pelvis()), FromPose(w, "left_foot", w.left_foot()),
+                       FromPose(w, "right_foot", w.right_foot()), FromPose(w, "camera_optical", w.camera())});
+}
 
 DdsBridge::DdsBridge(const DdsBridgeOptions& options) : options_(options), schema_(runtime::IdlSchema::BuiltIn()) {
   if (!(options_.discovery_period_s > 0)) throw std::invalid_argument("bridge: discovery period must be > 0 s");
@@ -53,6 +87,10 @@ void DdsBridge::DiscoverLoop() {
       {
         std::lock_guard<std::mutex> lock(mutex_);
         if (readers_.count(t.ros_name)) continue;
+        if (t.ros_name == "/tf" && tf_channel_ != 0) {
+          skipped_.push_back("/tf: a DDS /tf appeared; the bridge serves its own, made from /sim/world");
+          continue;
+        }
         if (std::any_of(skipped_.begin(), skipped_.end(), [&](const std::string& s) { return s.rfind(t.ros_name + ":", 0) == 0; }))
           continue;
       }
@@ -88,12 +126,29 @@ void DdsBridge::Bridge(const runtime::DiscoveredTopic& t) {
   qos.depth = options_.reader_depth;
   try {
     const std::uint32_t channel = server_->AddChannel(c);
+    // The simulator's truth also becomes /tf (world -> pelvis, feet, camera), for the 3D
+    // panel, unless the graph publishes a /tf of its own.
+    std::uint32_t tf = 0;
+    if (t.type_name == kWorldType) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!readers_.count("/tf")) {
+        ServerChannel tc;
+        tc.topic = "/tf";
+        tc.schema_name = TfMessageSchemaName();
+        tc.schema = TfMessageRos2Idl();
+        tf = tf_channel_ = server_->AddChannel(tc);
+      }
+    }
     FoxgloveServer* server = server_.get();
     auto reader = participant_->CreateReader(
         t.ros_name, t.type_name, bag::RawTypeFactory(t.type_name), qos, [] { return std::make_shared<bag::RawSample>(); },
-        [server, channel](std::shared_ptr<void> sample, const runtime::MessageInfo& info) {
+        [server, channel, tf](std::shared_ptr<void> sample, const runtime::MessageInfo& info) {
           const auto& raw = *std::static_pointer_cast<bag::RawSample>(sample);
-          server->Publish(channel, static_cast<std::uint64_t>(info.reception_timestamp_ns), raw.data(), raw.size());
+          const auto stamp = static_cast<std::uint64_t>(info.reception_timestamp_ns);
+          server->Publish(channel, stamp, raw.data(), raw.size());
+          if (tf == 0) return;
+          const auto cdr = WorldTfCdr(raw.data(), raw.size());
+          if (!cdr.empty()) server->Publish(tf, stamp, cdr.data(), cdr.size());
         });
     std::lock_guard<std::mutex> lock(mutex_);
     readers_[t.ros_name] = std::move(reader);

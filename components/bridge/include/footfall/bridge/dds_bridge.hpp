@@ -3,6 +3,9 @@
 // its ROS 2 name and type and the ros2idl schema generated from idl/ (the bag writer's
 // schema code), and every sample forwarded as the CDR bytes that arrived. Clients may
 // publish only on the topics the options allow; their CDR bytes go out as they came.
+// When the graph has /sim/world (the simulator's truth) and no /tf, the bridge serves a
+// /tf made from it (tf2_msgs/msg/TFMessage: world -> pelvis, left_foot, right_foot,
+// camera_optical), so Foxglove's 3D panel can follow the robot.
 #pragma once
 
 #include <map>
@@ -25,6 +28,10 @@ struct DdsBridgeOptions {
   double discovery_period_s = 0.2;  ///< how often new topics are looked for, s (> 0)
   int reader_depth = 10;            ///< keep-last depth of each reader (>= 1)
 };
+
+/// The TFMessage (tf_message.hpp) for one serialized WorldState: world -> pelvis,
+/// left_foot, right_foot, camera_optical at its stamp. Empty if the bytes do not decode.
+std::vector<std::uint8_t> WorldTfCdr(const std::uint8_t* data, std::size_t size);
 
 class DdsBridge {
  public:
@@ -54,6 +61,7 @@ class DdsBridge {
   std::map<std::string, std::unique_ptr<runtime::DdsReader>> readers_;  // by ROS topic
   std::vector<std::string> skipped_;
   std::map<std::string, std::unique_ptr<runtime::DdsWriter>> writers_;  // client publishing, by topic
+  std::uint32_t tf_channel_ = 0;  // the /tf made from /sim/world; 0 until it exists
 
   std::atomic<bool> stop_{false};
   std::thread discover_thread_;
