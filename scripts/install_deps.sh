@@ -14,6 +14,7 @@ PACKAGES=(
   faketime                          # a host with a skewed clock, for the clock-offset test
   libzstd-dev liblz4-dev            # bag chunk compression (optional at CMake time)
   dpkg-dev                          # dpkg-shlibdeps: the .deb's Depends (cpack, its test)
+  libboost-dev                      # Boost.Beast (header-only): the Foxglove WebSocket bridge
   libegl-dev libegl-mesa0 libgl1-mesa-dri   # `footfall scenario --video`: MuJoCo renders offscreen
                                             # through EGL on Mesa's software rasteriser (no display)
 )

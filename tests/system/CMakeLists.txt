@@ -37,13 +37,13 @@ add_dependencies(test_system_quiet_main_job footfall footfall-scenario footfall_
 # The installed package: cmake --install of this build, an out-of-tree component against it.
 footfall_add_gtest(NAME test_system_installed_package SOURCES test_installed_package.cpp LIBS footfall_runtime TIMEOUT 300)
 target_include_directories(test_system_installed_package PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime/fixtures)
-add_dependencies(test_system_installed_package footfall footfall-scenario footfall_test_components footfall_sim_components
+add_dependencies(test_system_installed_package footfall footfall-scenario footfall-bridge footfall_test_components footfall_sim_components
                  footfall_mapping_components footfall_planning_components footfall_control_components)
 
 # The .deb: cpack -G DEB of this build, its file list and Depends (dpkg-deb).
 footfall_add_gtest(NAME test_system_debian_package SOURCES test_debian_package.cpp LIBS fmt::fmt TIMEOUT 400)
 target_include_directories(test_system_debian_package PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime/fixtures)
-add_dependencies(test_system_debian_package footfall footfall-scenario footfall_sim_components
+add_dependencies(test_system_debian_package footfall footfall-scenario footfall-bridge footfall_sim_components
                  footfall_mapping_components footfall_planning_components footfall_control_components)
 
 # The free-running robot's real-time tick takes no blocking lock and allocates nothing (it
