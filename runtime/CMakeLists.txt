@@ -19,6 +19,7 @@ add_library(footfall_runtime SHARED
   src/launch_scanner.cpp
   src/log_output.cpp
   src/logger.cpp
+  src/network_decode.cpp
   src/parameters.cpp
   src/periodic_loop.cpp
   src/qos.cpp

@@ -27,6 +27,7 @@
 #include "footfall/runtime/idl_schema.hpp"
 
 #include "footfall/runtime/logger.hpp"
+#include "footfall/runtime/network_decode.hpp"
 
 namespace footfall::runtime {
 
@@ -126,34 +127,32 @@ rtps::Locator_t ParseLocator(const std::string& address, int default_port) {
 
 namespace {
 
-// Refusals of one type's samples for exceeding an IDL bound.
+// Samples of one type refused on arrival: over an IDL bound, or malformed.
 struct BoundRefusals {
   std::atomic<std::uint64_t> count{0};
   std::mutex mutex;
   std::string last_reason;
 };
 
-// The generated type support, with the IDL's bounds checked on the serialized payload
-// before it is read (generated code fills a sequence<T, 8> with whatever length the
-// sender wrote). A refused sample never reaches a subscription: it is counted and logged.
-class BoundsCheckedType final : public dds::TopicDataType {
+// The generated type support, reading as DecodeNetworkPayload does (network_decode.hpp):
+// the IDL's bounds checked on the serialized payload before it is read (generated code
+// fills a sequence<T, 8> with whatever length the sender wrote), and what the generated
+// code throws on malformed input turned into a refusal, where it would otherwise escape
+// into Fast DDS's receive thread. A refused sample never reaches a subscription: it is
+// counted and logged.
+class CheckedType final : public dds::TopicDataType {
  public:
-  BoundsCheckedType(dds::TopicDataType* inner, std::shared_ptr<const IdlSchema> schema, std::string idl_name,
-                    std::shared_ptr<BoundRefusals> refusals)
-      : inner_(inner), schema_(std::move(schema)), idl_name_(std::move(idl_name)), refusals_(std::move(refusals)) {
+  CheckedType(dds::TopicDataType* inner, const IdlSchema& schema, std::string idl_name, bool bounded,
+              std::shared_ptr<BoundRefusals> refusals)
+      : inner_(inner), schema_(schema), idl_name_(std::move(idl_name)), bounded_(bounded), refusals_(std::move(refusals)) {
     setName(inner_->getName());
     m_typeSize = inner_->m_typeSize;
     m_isGetKeyDefined = inner_->m_isGetKeyDefined;
   }
   bool serialize(void* data, rtps::SerializedPayload_t* payload) override { return inner_->serialize(data, payload); }
   bool deserialize(rtps::SerializedPayload_t* payload, void* data) override {
-    std::string why;
-    try {
-      why = schema_->CheckBounds(idl_name_, payload->data, payload->length);
-    } catch (const IdlError& e) {
-      why = std::string("malformed: ") + e.what();
-    }
-    if (why.empty()) return inner_->deserialize(payload, data);
+    const std::string why = DecodeNetworkPayload(*inner_, schema_, idl_name_, bounded_, payload, data);
+    if (why.empty()) return true;
     const std::uint64_t n = refusals_->count.fetch_add(1, std::memory_order_acq_rel) + 1;
     {
       std::lock_guard<std::mutex> lock(refusals_->mutex);
@@ -172,16 +171,11 @@ class BoundsCheckedType final : public dds::TopicDataType {
 
  private:
   std::unique_ptr<dds::TopicDataType> inner_;
-  std::shared_ptr<const IdlSchema> schema_;
+  const IdlSchema& schema_;
   std::string idl_name_;
+  bool bounded_;
   std::shared_ptr<BoundRefusals> refusals_;
 };
-
-// The built-in IDL, parsed once per process.
-std::shared_ptr<const IdlSchema> BuiltInSchema() {
-  static const std::shared_ptr<const IdlSchema> schema = std::make_shared<const IdlSchema>(IdlSchema::BuiltIn());
-  return schema;
-}
 
 }  // namespace
 
@@ -201,13 +195,13 @@ struct DdsParticipant::Impl {
     auto t = types.find(type_name);
     if (t == types.end()) {
       dds::TopicDataType* generated = factory();
-      const auto schema = BuiltInSchema();
-      dds::TopicDataType* checked = generated;
-      if (schema->Has(type_name) && schema->HasBounds(type_name)) {
-        auto& r = bound_refusals[type_name];
-        if (!r) r = std::make_shared<BoundRefusals>();
-        checked = new BoundsCheckedType(generated, schema, type_name, r);
-      }
+      const IdlSchema& schema = BuiltInIdlSchema();
+      // Every type is read through CheckedType: any sample can be malformed, only types
+      // with a bound need the walk over the payload first.
+      const bool bounded = schema.Has(type_name) && schema.HasBounds(type_name);
+      auto& r = bound_refusals[type_name];
+      if (!r) r = std::make_shared<BoundRefusals>();
+      dds::TopicDataType* checked = new CheckedType(generated, schema, type_name, bounded, r);
       dds::TypeSupport ts(checked);
       if (ts.get_type_name() != type_name)
         throw std::logic_error(fmt::format("type support names '{}', expected '{}'",
