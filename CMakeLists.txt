@@ -27,6 +27,8 @@ option(FOOTFALL_BUILD_BENCHMARKS "bench_<area> executables" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(FootfallHelpers)
+# Before any target: FOOTFALL_SANITIZER and FOOTFALL_FUZZ instrument the whole tree.
+include(FootfallSanitizers)
 
 # The installed layout (cmake --install build --prefix P, and the .deb under /usr):
 #   bin/footfall, bin/footfall-*         the tools
@@ -92,4 +94,7 @@ include(FootfallPackage)
 
 if(FOOTFALL_BUILD_TESTS OR FOOTFALL_BUILD_BENCHMARKS)
   add_subdirectory(tests)
+endif()
+if(FOOTFALL_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

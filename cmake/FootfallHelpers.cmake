@@ -2,12 +2,24 @@
 
 # footfall_add_gtest(NAME <name> SOURCES <files...> LIBS <targets...> [TIMEOUT <s>] [LABELS <l...>])
 # One GoogleTest executable; each TEST becomes its own CTest test (gtest_discover_tests),
-# so a failure names the case and one hanging case cannot hide the others.
+# so a failure names the case and one hanging case cannot hide the others. Every case is
+# also labelled with its area (the folder under tests/), so `ctest -L runtime` picks an area,
+# and target tests_<area> builds it.
 function(footfall_add_gtest)
   cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 120)
   endif()
+  # Sanitizer builds run slower (FootfallSanitizers.cmake).
+  math(EXPR T_TIMEOUT "${T_TIMEOUT} * ${FOOTFALL_TEST_TIMEOUT_SCALE}")
+  get_filename_component(area ${CMAKE_CURRENT_SOURCE_DIR} NAME)
+  list(APPEND T_LABELS ${area})
+  list(REMOVE_DUPLICATES T_LABELS)
+  # tests_<area> builds one area's tests and what they load (the tsan build preset).
+  if(NOT TARGET tests_${area})
+    add_custom_target(tests_${area})
+  endif()
+  add_dependencies(tests_${area} ${T_NAME})
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${T_NAME} PRIVATE
