@@ -95,6 +95,8 @@ include(FootfallPackage)
 if(FOOTFALL_BUILD_TESTS OR FOOTFALL_BUILD_BENCHMARKS)
   add_subdirectory(tests)
 endif()
-if(FOOTFALL_FUZZ)
+# Fuzz targets (FOOTFALL_FUZZ), and their corpus replayed in the normal suite.
+if(FOOTFALL_FUZZ OR (FOOTFALL_BUILD_TESTS AND FOOTFALL_WITH_RUNTIME AND FOOTFALL_WITH_SIM AND FOOTFALL_WITH_MAPPING
+                     AND FOOTFALL_WITH_PLANNING AND FOOTFALL_WITH_CONTROL))
   add_subdirectory(tests/fuzz)
 endif()
