@@ -10,3 +10,7 @@ endforeach()
 if(FOOTFALL_WITH_RUNTIME)
   include(${CMAKE_CURRENT_SOURCE_DIR}/bench_bag.cmake)
 endif()
+# The soak run needs the whole graph.
+if(FOOTFALL_WITH_RUNTIME AND FOOTFALL_WITH_SIM AND FOOTFALL_WITH_MAPPING AND FOOTFALL_WITH_PLANNING AND FOOTFALL_WITH_CONTROL)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/bench_soak.cmake)
+endif()

@@ -61,6 +61,11 @@ void BenchReport::Add(const std::string& metric, const std::vector<double>& samp
   rows_.push_back({metric, Summarize(samples), unit, setting});
 }
 
+void BenchReport::AddSummary(const std::string& metric, const Summary& summary, const std::string& unit,
+                             const std::string& setting) {
+  rows_.push_back({metric, summary, unit, setting});
+}
+
 void BenchReport::AddValue(const std::string& metric, double value, const std::string& unit,
                            std::size_t n, const std::string& setting) {
   Summary s;

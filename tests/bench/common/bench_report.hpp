@@ -45,6 +45,10 @@ class BenchReport {
   void Add(const std::string& metric, const std::vector<double>& samples,
            const std::string& unit, const std::string& setting = "");
 
+  /// Adds a metric summarised elsewhere (a histogram of every sample, too many to keep).
+  void AddSummary(const std::string& metric, const Summary& summary, const std::string& unit,
+                  const std::string& setting = "");
+
   /// Adds a ratio line: `metric`'s median over `reference`'s median (both already added).
   void AddRatio(const std::string& name, const std::string& metric,
                 const std::string& reference);
