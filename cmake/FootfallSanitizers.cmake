@@ -37,6 +37,12 @@ if(FOOTFALL_SANITIZER STREQUAL "address,undefined")
   # -fno-sanitize-recover: undefined behaviour fails the test instead of printing and going
   set(_ff_san -fsanitize=address,undefined -fno-sanitize-recover=undefined
               -fno-omit-frame-pointer)
+  # Eigen stops trusting malloc's 16-byte alignment under AddressSanitizer and offsets its
+  # aligned blocks by hand, but Debian's PCL (uninstrumented) frees point clouds it
+  # destroys with plain free(): a cloud whose points this tree allocated is then a bad-free
+  # inside libpcl_io (test_components' pcl backend case). glibc's and ASan's malloc both
+  # return 16-byte aligned blocks, so the tree keeps PCL's assumption.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 elseif(FOOTFALL_SANITIZER STREQUAL "thread")
   set(_ff_san -fsanitize=thread -fno-omit-frame-pointer)
 elseif(NOT FOOTFALL_SANITIZER STREQUAL "")

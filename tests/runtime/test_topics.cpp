@@ -258,7 +258,9 @@ TEST(Topics, OffThreadDdsSendsReachAnotherParticipantInOrder) {
     p->request_seq(i);
     talker.pub->Publish(std::shared_ptr<const FootstepPlan>(p));
     EXPECT_EQ(local.Got().size(), i + 1) << "in-process delivery is still synchronous";
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));  // the ring holds 4: keep under it
+    // The ring holds 4: wait for the sender thread to take this one rather than for a fixed
+    // 2 ms, which a slow build (the asan preset) or a loaded machine overran (3 of 20 lost).
+    ASSERT_TRUE(WaitFor([&] { return talker.pub->counters().sent_to_dds == i + 1; }, 10)) << "sample " << i << " never sent";
   }
   ASSERT_TRUE(WaitFor([&] { return remote.Got().size() == 20; }, 10)) << remote.Got().size() << " of 20 arrived";
   for (std::uint32_t i = 0; i < 20; ++i) EXPECT_EQ(remote.Got()[i]->request_seq(), i);
