@@ -6,6 +6,12 @@
 // (median, p99, p99.9, max) and tick time over every tick, the process's resident memory at
 // the start, after the first minute and at the end, and samples lost per topic.
 //
+// The course is a loop: the simulated floor is a 100 m square (sim_scene.cpp), so a straight
+// walk ends after 50 m (about 2.8 minutes; the planner then finds no steppable terrain and
+// the robot stands). The bench steers the robot round a circle of 4 m radius instead, with a
+// goal pose (/goal_pose, the controller's steering) 1.5 m ahead of it on the circle, moved
+// every half second: about 84 s a lap at 0.3 m/s.
+//
 //   bench_soak [--minutes M] [--no-hog] [--json FILE] [--quick]
 //
 // The loop's own counters (LoopStats: lateness and tick time histograms, misses of a whole
@@ -83,6 +89,7 @@ class Probe : public fr::Component {
   static constexpr std::int64_t kPeriodNs = 2'000'000;  // the robot's 500 Hz
   Probe(const fr::ComponentOptions& o, std::size_t expected_ticks) : Component(o) {
     const fr::SubscriptionOptions inl{fr::Delivery::kInline};
+    goal_ = create_publisher<geometry_msgs::msg::PoseStamped>("/goal_pose", fr::QosProfile::Latched());
     // On the robot's thread, every 2 ms: no lock, no allocation (reserved up front).
     tick_end_ns_.reserve(expected_ticks + 1024);
     subs_.push_back(create_subscription<footfall::msg::RobotState>(
@@ -103,6 +110,13 @@ class Probe : public fr::Component {
     subs_.push_back(create_subscription<footfall::msg::FootstepRequest>(
         "/planning/request", fr::QosProfile::Reliable(4),
         [this](const std::shared_ptr<const footfall::msg::FootstepRequest>& m) { Note("/planning/request", m->seq()); }, inl));
+    subs_.push_back(create_subscription<footfall::msg::ControllerStatus>(
+        "/controller/status", fr::QosProfile::Reliable(1),
+        [this](const std::shared_ptr<const footfall::msg::ControllerStatus>& m) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          status_ = m;
+        },
+        inl));
     subs_.push_back(create_subscription<footfall::msg::WorldState>(
         "/sim/world", fr::QosProfile::Reliable(1),
         [this](const std::shared_ptr<const footfall::msg::WorldState>& m) {
@@ -141,9 +155,28 @@ class Probe : public fr::Component {
     for (const std::int64_t v : t) out.push_back(static_cast<double>(((v - phase) % kPeriodNs + kPeriodNs) % kPeriodNs) * 1e-3);
     return out;
   }
+  // A goal pose on the circle of `radius_m` through the start (centre to the left), `lead_m`
+  // ahead of where the robot is, in the controller's start frame.
+  void LeadAround(double radius_m, double lead_m) {
+    const auto w = World();
+    if (!w) return;
+    const double x = w->pelvis().position().x(), y = w->pelvis().position().y();
+    const double a = std::atan2(y - radius_m, x) + lead_m / radius_m;
+    geometry_msgs::msg::PoseStamped g;
+    g.header().frame_id("start");
+    g.pose().position().x(radius_m * std::cos(a));
+    g.pose().position().y(radius_m + radius_m * std::sin(a));
+    g.pose().orientation().w(1.0);
+    goal_->Publish(g);
+  }
+
   std::shared_ptr<const footfall::msg::WorldState> World() {
     std::lock_guard<std::mutex> lock(mutex_);
     return world_;
+  }
+  std::shared_ptr<const footfall::msg::ControllerStatus> Status() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return status_;
   }
 
  private:
@@ -152,11 +185,13 @@ class Probe : public fr::Component {
     gaps_[topic].See(seq);
   }
   std::vector<std::shared_ptr<void>> subs_;
+  std::shared_ptr<fr::Publisher<geometry_msgs::msg::PoseStamped>> goal_;
   SeqGaps state_gaps_;
   std::vector<std::int64_t> tick_end_ns_;
   std::mutex mutex_;
   std::map<std::string, SeqGaps> gaps_;
   std::shared_ptr<const footfall::msg::WorldState> world_;
+  std::shared_ptr<const footfall::msg::ControllerStatus> status_;
 };
 
 // A thread that keeps one core busy (the last one), at normal priority.
@@ -219,18 +254,20 @@ int main(int argc, char** argv) {
   if (args.quick) minutes = std::min(minutes, 0.5);
   const double run_s = minutes * 60.0;
 
-  // A flat floor straight ahead, longer than the run walks: the goal is never reached.
+  // The flat floor; the scenario's own goal lies far ahead (the judge never calls the run
+  // done) and is replaced by the circle's goal poses within half a second.
   const double speed = 0.3;
+  const double radius_m = 4.0, lead_m = 1.5;
   const std::string dir = std::filesystem::temp_directory_path().string() + fmt::format("/bench_soak_{}", getpid());
   std::filesystem::create_directories(dir);
   const std::string scenario_path = dir + "/soak_flat.yaml";
   {
     std::ofstream out(scenario_path);
     out << fmt::format(
-        "name: soak_flat\ndescription: flat floor, walked straight ahead for {:.1f} min (bench_soak)\nseed: 1\n"
+        "name: soak_flat\ndescription: flat floor, walked round a circle for {:.1f} min (bench_soak)\nseed: 1\n"
         "time_limit_s: {:.0f}\nforbidden_ground: false\nrobot: {{start: [0.0, 0.0, 0.0], speed: {}}}\n"
         "terrain: []\ngoal: {{x: {:.1f}}}\n",
-        minutes, run_s + 120.0, speed, speed * run_s + 50.0);
+        minutes, run_s + 120.0, speed, 900.0);
   }
   const fs::Scenario scenario = fs::LoadScenario(scenario_path);
   std::map<std::string, std::string> graph_args;
@@ -256,10 +293,14 @@ int main(int argc, char** argv) {
   double rss_start = 0, rss_reference = 0;
   std::vector<double> rss_samples;
   std::string outcome = "running", reason;
-  double next_progress = 0;
+  double next_progress = 0, next_goal = 0;
   while (elapsed() < run_s) {
     std::this_thread::sleep_for(std::chrono::milliseconds(250));
     const double t = elapsed();
+    if (t >= next_goal) {
+      probe.LeadAround(radius_m, lead_m);
+      next_goal = t + 0.5;
+    }
     const double rss = RssMb();
     rss_samples.push_back(rss);
     if (rss_start == 0 && t >= start_at) rss_start = rss;
@@ -272,15 +313,17 @@ int main(int argc, char** argv) {
     }
     if (t >= next_progress) {
       const auto loops = graph.context().AllLoopStats();
-      fmt::print(stderr, "bench_soak: {:5.0f} / {:.0f} s  x {:6.2f} m  rss {:6.1f} MB  loop misses {}\n", t, run_s,
-                 w ? w->pelvis().position().x() : 0.0, rss, loops.empty() ? 0 : loops.front().deadline_misses);
+      fmt::print(stderr, "bench_soak: {:5.0f} / {:.0f} s  at ({:5.2f}, {:5.2f}) m  rss {:6.1f} MB  loop misses {}\n", t, run_s,
+                 w ? w->pelvis().position().x() : 0.0, w ? w->pelvis().position().y() : 0.0, rss,
+                 loops.empty() ? 0 : loops.front().deadline_misses);
       next_progress = t + 30.0;
     }
   }
   const double rss_end = RssMb();
   const auto loops = graph.context().AllLoopStats();
   const auto topics = graph.context().Topics();
-  const auto world = probe.World();
+  const auto status = probe.Status();
+  const std::uint32_t steps = status ? status->step_index() : 0;
   const double wall_s = elapsed();
   graph.Stop();
   const auto gaps = probe.Gaps();
@@ -334,8 +377,10 @@ int main(int argc, char** argv) {
     report.AddValue("dropped_" + MetricName(t.name), static_cast<double>(g->second.missing), "samples", g->second.received,
                     fmt::format("sequence gaps in {} received ({} published)", g->second.received, t.counters.published));
   }
-  const double x = world ? world->pelvis().position().x() : 0.0;
-  report.AddValue("walked_m", x, "m", 1, fmt::format("pelvis x at the end; verdict: {}{}", outcome, reason.empty() ? "" : " (" + reason + ")"));
+  report.AddValue("steps", static_cast<double>(steps), "steps", 1,
+                   fmt::format("steps completed (ControllerStatus.step_index); {:.0f} m at 0.3 m/s would be {:.0f} steps of 0.15 m; "
+                               "the robot's verdict: {}{}", speed * wall_s, speed * wall_s / 0.15, outcome,
+                               reason.empty() ? "" : " (" + reason + ")"));
   const auto m = gaps.find("/terrain/map");
   report.AddValue("map_rate_hz", m == gaps.end() ? 0.0 : static_cast<double>(m->second.received) / wall_s, "Hz", 1,
                   "terrain maps received per wall second (camera at 30 Hz)");
