@@ -13,6 +13,7 @@ PACKAGES=(
   iproute2                          # network namespaces for the two-host test
   faketime                          # a host with a skewed clock, for the clock-offset test
   libzstd-dev liblz4-dev            # bag chunk compression (optional at CMake time)
+  clang libclang-rt-14-dev          # libFuzzer: the fuzz preset and scripts/run_fuzz.sh (CI runs it)
   dpkg-dev                          # dpkg-shlibdeps: the .deb's Depends (cpack, its test)
 )
 
