@@ -90,15 +90,17 @@ class Probe : public fr::Component {
   Probe(const fr::ComponentOptions& o, std::size_t expected_ticks) : Component(o) {
     const fr::SubscriptionOptions inl{fr::Delivery::kInline};
     goal_ = create_publisher<geometry_msgs::msg::PoseStamped>("/goal_pose", fr::QosProfile::Latched());
-    // On the robot's thread, every 2 ms: no lock, no allocation (reserved up front).
-    tick_end_ns_.reserve(expected_ticks + 1024);
+    // On the robot's thread, every 2 ms: no lock, no allocation. Sized and written up front,
+    // so its pages are resident from the start and never show as the graph's RSS growth
+    // (reserved alone, the 10-minute run's 2.3 MB of ticks looked like growth).
+    tick_end_ns_.assign(expected_ticks + 1024, 0);
     subs_.push_back(create_subscription<footfall::msg::RobotState>(
         "/robot/state", fr::QosProfile::BestEffort(1),
         [this](const std::shared_ptr<const footfall::msg::RobotState>& m) {
           const std::int64_t now = std::chrono::duration_cast<std::chrono::nanoseconds>(
               std::chrono::steady_clock::now().time_since_epoch()).count();
           state_gaps_.See(m->tick());
-          if (tick_end_ns_.size() < tick_end_ns_.capacity()) tick_end_ns_.push_back(now);
+          if (ticks_noted_ < tick_end_ns_.size()) tick_end_ns_[ticks_noted_++] = now;
         },
         inl));
     subs_.push_back(create_subscription<footfall::msg::JointCommand>(
@@ -136,7 +138,7 @@ class Probe : public fr::Component {
   // After the graph stopped.
   std::vector<double> TickEndLatenessUs() const {
     std::vector<double> out;
-    const auto& t = tick_end_ns_;
+    const std::vector<std::int64_t> t(tick_end_ns_.begin(), tick_end_ns_.begin() + static_cast<std::ptrdiff_t>(ticks_noted_));
     if (t.empty()) return out;
     // Phases in 10 us bins; from the fullest bin back to where the bins run (almost) empty.
     constexpr int kBins = static_cast<int>(kPeriodNs / 10'000);
@@ -188,6 +190,7 @@ class Probe : public fr::Component {
   std::shared_ptr<fr::Publisher<geometry_msgs::msg::PoseStamped>> goal_;
   SeqGaps state_gaps_;
   std::vector<std::int64_t> tick_end_ns_;
+  std::size_t ticks_noted_ = 0;
   std::mutex mutex_;
   std::map<std::string, SeqGaps> gaps_;
   std::shared_ptr<const footfall::msg::WorldState> world_;
