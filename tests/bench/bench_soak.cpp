@@ -381,9 +381,9 @@ int main(int argc, char** argv) {
                     fmt::format("sequence gaps in {} received ({} published)", g->second.received, t.counters.published));
   }
   report.AddValue("steps", static_cast<double>(steps), "steps", 1,
-                   fmt::format("steps completed (ControllerStatus.step_index); {:.0f} m at 0.3 m/s would be {:.0f} steps of 0.15 m; "
-                               "the robot's verdict: {}{}", speed * wall_s, speed * wall_s / 0.15, outcome,
-                               reason.empty() ? "" : " (" + reason + ")"));
+                   fmt::format("steps completed (ControllerStatus.step_index); one every 0.7 s (0.5 s swing + 0.2 s double "
+                               "support, the planner's defaults) would be {:.0f}; the robot's verdict: {}{}",
+                               wall_s / 0.7, outcome, reason.empty() ? "" : " (" + reason + ")"));
   const auto m = gaps.find("/terrain/map");
   report.AddValue("map_rate_hz", m == gaps.end() ? 0.0 : static_cast<double>(m->second.received) / wall_s, "Hz", 1,
                   "terrain maps received per wall second (camera at 30 Hz)");
