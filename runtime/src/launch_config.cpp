@@ -229,7 +229,9 @@ std::vector<LaunchArgument> ReadArguments(const Reader& r, const YAML::Node& lau
     args.push_back(std::move(a));
   }
   for (const auto& [name, value] : given) {
-    if (std::none_of(args.begin(), args.end(), [&](const LaunchArgument& a) { return a.name == name; }))
+    // A structured binding cannot be captured in C++17 (clang refuses it; the fuzz preset).
+    const std::string& given_name = name;
+    if (std::none_of(args.begin(), args.end(), [&](const LaunchArgument& a) { return a.name == given_name; }))
       throw LaunchConfigError(fmt::format("{}: launch argument '{}' (given as {}:={}) is not declared ({})", r.file(),
                                           name, name, value, DeclaredNames(args)));
     if (value.find("$(") != std::string::npos)

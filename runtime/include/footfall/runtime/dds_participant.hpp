@@ -93,9 +93,8 @@ class DdsParticipant {
                                           SampleFactory factory, SampleHandler handler);
 
   const DdsOptions& options() const { return options_; }
-  /// Samples of `type_name` refused on arrival, with the newest reason: a member over its
-  /// IDL bound (the generated CDR code reads any length into a bounded sequence), or a
-  /// malformed payload ("malformed: ...", network_decode.hpp).
+  /// Samples of `type_name` refused on arrival because a member exceeds its IDL bound (the
+  /// generated CDR code reads any length into a bounded sequence), with the newest reason.
   std::uint64_t samples_over_bound(const std::string& type_name, std::string* last_reason = nullptr) const;
   /// The participant's GUID prefix as text (for logs and `topic info`).
   std::string guid_prefix() const;

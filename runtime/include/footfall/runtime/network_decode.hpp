@@ -4,7 +4,8 @@
 // Generated code throws on some malformed input (a boolean byte other than 0 or 1, a first
 // encapsulation byte that is not 0) and catches only running out of data; inside a
 // DataReader's take() that exception would escape into Fast DDS's receive thread and end
-// the process. Here it is a refusal with its reason, like a sample over its bound.
+// the process. Here it is a refusal with its reason, like a sample over its bound; a DDS
+// reader counts both in DdsParticipant::samples_over_bound (the newest reason with it).
 #pragma once
 
 #include <cstddef>
