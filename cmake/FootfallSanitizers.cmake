@@ -41,8 +41,11 @@ if(FOOTFALL_SANITIZER STREQUAL "address,undefined")
   # aligned blocks by hand, but Debian's PCL (uninstrumented) frees point clouds it
   # destroys with plain free(): a cloud whose points this tree allocated is then a bad-free
   # inside libpcl_io (test_components' pcl backend case). glibc's and ASan's malloc both
-  # return 16-byte aligned blocks, so the tree keeps PCL's assumption.
-  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+  # return 16-byte aligned blocks, so the tree keeps PCL's assumption. Seen with g++ (the
+  # asan preset); the clang fuzz build is left as it was, where the free was not seen.
+  if(NOT FOOTFALL_FUZZ)
+    add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+  endif()
 elseif(FOOTFALL_SANITIZER STREQUAL "thread")
   set(_ff_san -fsanitize=thread -fno-omit-frame-pointer)
 elseif(NOT FOOTFALL_SANITIZER STREQUAL "")
