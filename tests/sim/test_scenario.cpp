@@ -159,6 +159,19 @@ TEST(Scenario, OverlappingStartIsRejected) {
   EXPECT_NE(e.find("key 'robot.start'"), std::string::npos) << e;
 }
 
+// Found by fuzz_scenario: an integer-valued seed beyond uint64 was converted anyway
+// (undefined behaviour; UBSan stopped it). Now refused with its range, like a step index
+// beyond int.
+TEST(Scenario, SeedAndStepIndexOutOfRangeAreRefused) {
+  std::string e = ErrorOf(Edit("seed: 1", "seed: 5.55556e+24"));
+  EXPECT_NE(e.find("key 'seed': must be a non-negative integer no larger than 2^53"), std::string::npos) << e;
+  e = ErrorOf(Edit("seed: 1", "seed: .inf"));
+  EXPECT_NE(e.find("key 'seed': expected a finite number"), std::string::npos) << e;
+  EXPECT_NO_THROW(ParseScenario(Edit("seed: 1", "seed: 9007199254740992"), "ok.yaml"));
+  e = ErrorOf(Edit("when: {step: 4,", "when: {step: 1e30,"));
+  EXPECT_NE(e.find("must be an integer in [0, 1000000]"), std::string::npos) << e;
+}
+
 TEST(Scenario, TypeAndStructureErrors) {
   EXPECT_NE(ErrorOf(Edit("seed: 1", "seed: one")).find("bad.yaml:2:7: key 'seed': expected a number, got 'one'"),
             std::string::npos)

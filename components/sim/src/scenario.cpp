@@ -111,8 +111,10 @@ class Reader {
     s.name = String(Required(root, "", "name"), "name");
     if (root["seed"]) {
       const double seed = Double(root["seed"], "seed");
-      if (seed < 0 || seed != std::floor(seed))
-        Fail(root["seed"], "seed", "must be a non-negative integer");
+      // 2^53: the largest integer a double holds exactly, and far inside uint64 (a larger
+      // value converted to it is undefined behaviour; fuzz_scenario found 5.6e24).
+      if (seed < 0 || seed != std::floor(seed) || seed > 9007199254740992.0)
+        Fail(root["seed"], "seed", "must be a non-negative integer no larger than 2^53 (9007199254740992)");
       s.seed = static_cast<std::uint64_t>(seed);
     }
     if (root["time_limit_s"]) {
@@ -204,7 +206,8 @@ class Reader {
       GaitTrigger g;
       const YAML::Node step = Required(when, wpath, "step");
       const double st = Double(step, wpath + ".step");
-      if (st < 0 || st != std::floor(st)) Fail(step, wpath + ".step", "must be an integer >= 0");
+      // Bounded so that the conversion to int is defined (the seed's case, found by fuzzing).
+      if (st < 0 || st != std::floor(st) || st > 1e6) Fail(step, wpath + ".step", "must be an integer in [0, 1000000]");
       g.step = static_cast<int>(st);
       if (when["phase"]) {
         g.phase = String(when["phase"], wpath + ".phase");
