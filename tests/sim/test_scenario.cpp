@@ -172,6 +172,13 @@ TEST(Scenario, SeedAndStepIndexOutOfRangeAreRefused) {
   EXPECT_NE(e.find("must be an integer in [0, 1000000]"), std::string::npos) << e;
 }
 
+// Found by fuzz_scenario: a list where a key belongs (a lost "center:") escaped as
+// yaml-cpp's "bad conversion", without the file's key; now a ScenarioError naming both.
+TEST(Scenario, AListAsAKeyIsRefusedWithTheKeyPath) {
+  const std::string e = ErrorOf(Edit("center: [0.55, 0.08, 0.06]", "[0.55, 0.08, 0.06]"));
+  EXPECT_NE(e.find("key 'terrain[1]': a key must be a name, got a list"), std::string::npos) << e;
+}
+
 TEST(Scenario, TypeAndStructureErrors) {
   EXPECT_NE(ErrorOf(Edit("seed: 1", "seed: one")).find("bad.yaml:2:7: key 'seed': expected a number, got 'one'"),
             std::string::npos)

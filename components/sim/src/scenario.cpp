@@ -50,7 +50,13 @@ class Reader {
   void CheckKeys(const YAML::Node& map, const std::string& path,
                  const std::set<std::string>& allowed) const {
     for (auto it = map.begin(); it != map.end(); ++it) {
-      const std::string k = it->first.as<std::string>();
+      // A list or map as a key ("{name: s2, [3.6, 0, 0.05]: ...}", a lost "center:") has no
+      // name to check; as<std::string> would throw yaml-cpp's own error without the file's
+      // key (fuzz_scenario found it).
+      if (!it->first.IsScalar())
+        Fail(it->first, path, "a key must be a name, got a " + std::string(it->first.IsSequence() ? "list" : "map") +
+                                  " (a missing 'key:' before it?)");
+      const std::string k = it->first.Scalar();
       if (!allowed.count(k)) {
         std::string list;
         for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
