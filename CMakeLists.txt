@@ -27,6 +27,8 @@ option(FOOTFALL_BUILD_BENCHMARKS "bench_<area> executables" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(FootfallHelpers)
+# Before any target: FOOTFALL_SANITIZER and FOOTFALL_FUZZ instrument the whole tree.
+include(FootfallSanitizers)
 
 # The installed layout (cmake --install build --prefix P, and the .deb under /usr):
 #   bin/footfall, bin/footfall-*         the tools
@@ -92,4 +94,9 @@ include(FootfallPackage)
 
 if(FOOTFALL_BUILD_TESTS OR FOOTFALL_BUILD_BENCHMARKS)
   add_subdirectory(tests)
+endif()
+# Fuzz targets (FOOTFALL_FUZZ), and their corpus replayed in the normal suite.
+if(FOOTFALL_FUZZ OR (FOOTFALL_BUILD_TESTS AND FOOTFALL_WITH_RUNTIME AND FOOTFALL_WITH_SIM AND FOOTFALL_WITH_MAPPING
+                     AND FOOTFALL_WITH_PLANNING AND FOOTFALL_WITH_CONTROL))
+  add_subdirectory(tests/fuzz)
 endif()

@@ -13,6 +13,7 @@ PACKAGES=(
   iproute2                          # network namespaces for the two-host test
   faketime                          # a host with a skewed clock, for the clock-offset test
   libzstd-dev liblz4-dev            # bag chunk compression (optional at CMake time)
+  clang libclang-rt-14-dev          # libFuzzer: the fuzz preset and scripts/run_fuzz.sh (CI runs it)
   dpkg-dev                          # dpkg-shlibdeps: the .deb's Depends (cpack, its test)
   libboost-dev                      # Boost.Beast (header-only): the Foxglove WebSocket bridge
   libegl-dev libegl-mesa0 libgl1-mesa-dri   # `footfall scenario --video`: MuJoCo renders offscreen
