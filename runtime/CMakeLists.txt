@@ -9,6 +9,7 @@ add_library(footfall_runtime SHARED
   src/context.cpp
   src/dds_inspector.cpp
   src/dds_participant.cpp
+  src/dds_security.cpp
   src/dds_send_queue.cpp
   src/diagnostics.cpp
   src/effective_parameters.cpp

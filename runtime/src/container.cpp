@@ -158,6 +158,17 @@ Graph::Graph(const LaunchConfig& config, const std::string& only_container,
   ContextOptions options;
   options.enable_dds = config.dds_enabled;
   options.dds = config.dds;
+  // DDS Security: the config's `security:` entry and the ROS_SECURITY_* variables, decided
+  // before the first pass so that a missing key under Enforce starts nothing. Security set
+  // on the config by a program is kept as it is.
+  if (config.dds_enabled && !options.dds.security.enabled) {
+    std::string warning;
+    options.dds.security = ResolveSecurity(config.security, selected.size() == 1 ? selected[0]->name : "",
+                                           SecurityEnvironment::FromProcess(), &warning);
+    if (!warning.empty()) GetLogger("dds")->warn("{}", warning);
+  }
+  if (options.enable_dds && options.dds.security.enabled)
+    GetLogger("dds")->info("DDS Security on: {}", options.dds.security.Describe());
   options.clock = config.clock;
   // Containers in one process share one executor: it gets the most threads any asks for.
   options.executor_threads = 0;

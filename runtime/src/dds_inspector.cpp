@@ -65,6 +65,7 @@ struct DdsInspector::Impl : public dds::DomainParticipantListener {
   mutable std::mutex mutex;
   std::map<std::string, DiscoveredEndpoint> endpoints;  // by endpoint GUID
   std::function<void(const std::vector<std::uint8_t>&, std::int64_t)> on_sample;
+  std::string security;  // DdsSecurity::Describe() of the participant, for errors
 
   struct ReaderListener : dds::DataReaderListener {
     Impl* impl;
@@ -109,6 +110,8 @@ DdsInspector::DdsInspector(const DdsOptions& options) : impl_(new Impl) {
   if (auto err = options.Validate(); !err.empty()) throw std::invalid_argument("dds: " + err);
   dds::DomainParticipantQos pqos = dds::PARTICIPANT_QOS_DEFAULT;
   pqos.name("footfall_inspector");
+  for (const auto& [name, value] : options.security.ParticipantProperties())
+    pqos.properties().properties().emplace_back(name, value);
   pqos.transport().use_builtin_transports = false;
   if (options.shared_memory)
     pqos.transport().user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
@@ -137,7 +140,12 @@ DdsInspector::DdsInspector(const DdsOptions& options) : impl_(new Impl) {
   impl_->participant = dds::DomainParticipantFactory::get_instance()->create_participant(
       options.domain_id, pqos, impl_.get(), dds::StatusMask::none());
   if (!impl_->participant)
-    throw std::runtime_error(fmt::format("cannot create a DDS participant on domain {}", options.domain_id));
+    throw std::runtime_error(fmt::format("cannot create a DDS participant on domain {}{}", options.domain_id,
+                                         options.security.enabled
+                                             ? " with DDS Security, " + options.security.Describe() +
+                                                   ": Fast DDS refused the enclave (its log above says why)"
+                                             : ""));
+  impl_->security = options.security.Describe();
   impl_->subscriber = impl_->participant->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
 }
 
@@ -198,7 +206,12 @@ void DdsInspector::Subscribe(const std::string& ros_topic, const std::string& ty
   rqos.data_sharing().off();
   rqos.endpoint().history_memory_policy = rtps::DYNAMIC_RESERVE_MEMORY_MODE;
   impl_->reader = impl_->subscriber->create_datareader(impl_->topic, rqos, &impl_->reader_listener);
-  if (!impl_->reader) throw std::runtime_error("cannot create a reader on " + ros_topic);
+  if (!impl_->reader)
+    throw std::runtime_error(impl_->security == "off"
+                                 ? "cannot create a reader on " + ros_topic
+                                 : fmt::format("cannot create a reader on {}: DDS Security, {}, does not permit "
+                                               "subscribing to it",
+                                               ros_topic, impl_->security));
 }
 
 }  // namespace footfall::runtime

@@ -46,7 +46,7 @@ std::string DdsOptions::Validate() const {
   }
   if (discovery == Discovery::kPeers && peers.empty())
     return "discovery mode peers needs at least one address in peers";
-  return "";
+  return security.Validate();
 }
 
 std::string GuidToString(const Guid& guid) {
@@ -106,6 +106,14 @@ void ApplyQos(const QosProfile& q, dds::ReliabilityQosPolicy& rel, dds::Durabili
     live.lease_duration = eprosima::fastrtps::Duration_t(q.liveliness_lease_s);
     live.announcement_period = eprosima::fastrtps::Duration_t(q.liveliness_lease_s / 3.0);
   }
+}
+
+// With security on, Access-Permissions refusing the topic is the likely reason an
+// endpoint cannot be made (Fast DDS only logs it).
+std::string NotPermitted(const DdsSecurity& security, const char* what) {
+  if (!security.enabled) return "";
+  return fmt::format(": DDS Security, {}: is {} to it permitted? (permissions.xml beside the enclave's "
+                     "permissions.p7s lists the allowed topics)", security.Describe(), what);
 }
 
 rtps::Locator_t ParseLocator(const std::string& address, int default_port) {
@@ -310,6 +318,8 @@ DdsParticipant::DdsParticipant(const DdsOptions& options) : options_(options), i
   if (auto err = options.Validate(); !err.empty()) throw std::invalid_argument("dds: " + err);
   dds::DomainParticipantQos pqos = dds::PARTICIPANT_QOS_DEFAULT;
   pqos.name(options.participant_name);
+  for (const auto& [name, value] : options.security.ParticipantProperties())
+    pqos.properties().properties().emplace_back(name, value);
   pqos.transport().use_builtin_transports = false;
   if (options.shared_memory)
     pqos.transport().user_transports.push_back(
@@ -331,8 +341,12 @@ DdsParticipant::DdsParticipant(const DdsOptions& options) : options_(options), i
   impl_->participant =
       dds::DomainParticipantFactory::get_instance()->create_participant(options.domain_id, pqos);
   if (impl_->participant == nullptr)
-    throw std::runtime_error(fmt::format("cannot create a DDS participant on domain {}",
-                                         options.domain_id));
+    throw std::runtime_error(fmt::format(
+        "cannot create a DDS participant on domain {}{}", options.domain_id,
+        options.security.enabled ? fmt::format(" with DDS Security, {}: Fast DDS refused the enclave's certificate, "
+                                               "key, governance or permissions (its log above says which)",
+                                               options.security.Describe())
+                                 : ""));
   impl_->prefix = impl_->participant->guid().guidPrefix;
   impl_->publisher = impl_->participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   impl_->subscriber = impl_->participant->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
@@ -388,8 +402,8 @@ std::unique_ptr<DdsWriter> DdsParticipant::CreateWriter(const std::string& ros_t
   auto w = std::make_unique<WriterImpl>(impl_.get(), impl_->prefix);
   w->writer_ = impl_->publisher->create_datawriter(topic, wqos, w.get(), dds::StatusMask::publication_matched());
   if (w->writer_ == nullptr)
-    throw std::runtime_error(fmt::format("cannot create DDS writer on '{}' ({}) with QoS {}", ros_topic,
-                                         type_name, qos.ToString()));
+    throw std::runtime_error(fmt::format("cannot create DDS writer on '{}' ({}) with QoS {}{}", ros_topic,
+                                         type_name, qos.ToString(), NotPermitted(options_.security, "publishing")));
   return w;
 }
 
@@ -408,8 +422,8 @@ std::unique_ptr<DdsReader> DdsParticipant::CreateReader(const std::string& ros_t
   r->reader_ = impl_->subscriber->create_datareader(
       topic, rqos, r.get(), dds::StatusMask::data_available() << dds::StatusMask::subscription_matched());
   if (r->reader_ == nullptr)
-    throw std::runtime_error(fmt::format("cannot create DDS reader on '{}' ({}) with QoS {}", ros_topic,
-                                         type_name, qos.ToString()));
+    throw std::runtime_error(fmt::format("cannot create DDS reader on '{}' ({}) with QoS {}{}", ros_topic,
+                                         type_name, qos.ToString(), NotPermitted(options_.security, "subscribing")));
   return r;
 }
 

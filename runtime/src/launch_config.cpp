@@ -7,6 +7,7 @@
 
 #include <climits>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -377,6 +378,34 @@ void ParseDds(const Reader& r, const YAML::Node& n, const std::string& key, Laun
   if (auto err = out->dds.Validate(); !err.empty()) r.Fail(n, key, err);
 }
 
+// `security: {enclave: /vision_host, keystore: keys}`: the enclave is required (one per
+// host), the keystore optional (else ROS_SECURITY_KEYSTORE); a relative keystore is the
+// config file's folder's, so a config and its keys can move together.
+void ParseSecurity(const Reader& r, const YAML::Node& n, const std::string& key, SecurityConfig* out) {
+  r.ExpectMap(n, key);
+  r.OnlyKeys(n, key, {"enclave", "keystore"});
+  out->present = true;
+  out->where = r.Position(n);
+  const std::string enclave = r.RequiredString(n, "enclave", key);
+  try {
+    out->enclave = NormalizeEnclaveName(enclave);
+  } catch (const SecurityError& e) {
+    r.Fail(n["enclave"], key + ".enclave", e.what());
+  }
+  if (const auto k = n["keystore"]) {
+    const std::string path = r.String(k, key + ".keystore");
+    if (path.empty()) r.Fail(k, key + ".keystore", "must not be empty (leave it out to use ROS_SECURITY_KEYSTORE)");
+    const std::filesystem::path p(path);
+    out->keystore = p.is_absolute() ? path
+                                    : (std::filesystem::absolute(r.file()).parent_path() / p).lexically_normal().string();
+    std::error_code ec;
+    if (!std::filesystem::is_directory(out->keystore, ec))
+      r.Fail(k, key + ".keystore", fmt::format("'{}' is not a folder{} (make a keystore with "
+                                               "scripts/make_security_keys.sh DIR)", path,
+                                               p.is_absolute() ? "" : " (relative to the config's folder: " + out->keystore + ")"));
+  }
+}
+
 QosOverride ParseQos(const Reader& r, const YAML::Node& n, const std::string& key) {
   QosOverride q;
   q.where = r.Where(n);
@@ -557,12 +586,12 @@ LaunchConfig ParseLaunchConfig(const std::string& yaml_text, const std::string& 
   cfg.args = ReadArguments(r, launch, given_args);
   Substitute(r, launch, "launch", cfg.args);
   std::set<std::string> container_names, component_names;
-  std::string dds_at, clock_at;
+  std::string dds_at, clock_at, security_at;
   for (std::size_t i = 0; i < launch.size(); ++i) {
     const auto& entry = launch[i];
     const std::string key = fmt::format("launch[{}]", i);
     r.ExpectMap(entry, key);
-    if (entry.size() != 1) r.Fail(entry, key, "each entry holds one of: arg, dds, clock, node_container");
+    if (entry.size() != 1) r.Fail(entry, key, "each entry holds one of: arg, dds, security, clock, node_container");
     const std::string kind = r.Key(entry.begin()->first, key);
     const YAML::Node body = entry.begin()->second;
     if (kind == "arg") {
@@ -571,6 +600,11 @@ LaunchConfig ParseLaunchConfig(const std::string& yaml_text, const std::string& 
       if (!dds_at.empty()) r.Fail(entry, key + ".dds", fmt::format("a second dds entry (the first is at {})", dds_at));
       dds_at = r.Where(entry);
       ParseDds(r, body, key + ".dds", &cfg);
+    } else if (kind == "security") {
+      if (!security_at.empty())
+        r.Fail(entry, key + ".security", fmt::format("a second security entry (the first is at {})", security_at));
+      security_at = r.Where(entry);
+      ParseSecurity(r, body, key + ".security", &cfg.security);
     } else if (kind == "clock") {
       if (!clock_at.empty()) r.Fail(entry, key + ".clock", fmt::format("a second clock entry (the first is at {})", clock_at));
       clock_at = r.Where(entry);
@@ -590,7 +624,7 @@ LaunchConfig ParseLaunchConfig(const std::string& yaml_text, const std::string& 
                  fmt::format("component name '{}' is used in another container too", c.nodes[j].name));
       cfg.containers.push_back(std::move(c));
     } else {
-      r.Fail(entry.begin()->first, key + "." + kind, "unknown entry (arg, dds, clock, node_container)");
+      r.Fail(entry.begin()->first, key + "." + kind, "unknown entry (arg, dds, security, clock, node_container)");
     }
   }
   if (cfg.containers.empty()) r.Fail(launch, "launch", "no node_container entry: nothing to run");

@@ -107,6 +107,7 @@ struct DomainFlags {
   int domain = 0;
   std::string server;
   double wait_s = 2.0;
+  std::string enclave, keystore;  // DDS Security: --enclave NAME [--keystore DIR]
   fr::DdsOptions Options() const {
     fr::DdsOptions o;
     o.domain_id = domain;
@@ -114,6 +115,21 @@ struct DomainFlags {
       o.discovery = fr::DdsOptions::Discovery::kServer;
       o.server = server;
     }
+    // --enclave is what a launch config's security entry is to `footfall run`: it turns
+    // security on (Enforce unless ROS_SECURITY_STRATEGY says otherwise); without it,
+    // ROS_SECURITY_ENABLE=true with ROS_SECURITY_ENCLAVE_OVERRIDE works as in ROS 2.
+    fr::SecurityConfig sc;
+    if (!enclave.empty()) {
+      sc.present = true;
+      sc.enclave = fr::NormalizeEnclaveName(enclave);
+      sc.keystore = keystore;
+      sc.where = "--enclave " + enclave;
+    } else if (!keystore.empty()) {
+      throw fr::SecurityError("--keystore needs --enclave NAME (the identity to inspect with)");
+    }
+    std::string warning;
+    o.security = fr::ResolveSecurity(sc, "", fr::SecurityEnvironment::FromProcess(), &warning);
+    if (!warning.empty()) fmt::print(stderr, "footfall topic: {}\n", warning);
     return o;
   }
 };
@@ -123,6 +139,10 @@ void AddDomainFlags(CLI::App* app, DomainFlags* f) {
   app->add_option("--domain", f->domain, "DDS domain id (default: ROS_DOMAIN_ID or 0)")->check(CLI::Range(0, 232));
   app->add_option("--server", f->server, "discovery server address:port (default: multicast discovery)");
   app->add_option("--wait", f->wait_s, "seconds to wait for discovery")->check(CLI::NonNegativeNumber);
+  app->add_option("--enclave", f->enclave,
+                  "DDS Security: inspect a secured graph as this enclave of the keystore (e.g. operator)");
+  app->add_option("--keystore", f->keystore, "DDS Security: the keystore (default: ROS_SECURITY_KEYSTORE)")
+      ->check(CLI::ExistingDirectory);
 }
 
 // Polls discovery until a topic satisfies `match` or wait_s passes; returns it, or a topic

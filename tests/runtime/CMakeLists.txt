@@ -34,6 +34,11 @@ add_dependencies(test_runtime_processes footfall footfall_test_components footfa
 add_dependencies(test_runtime_launch_config footfall_test_components)
 add_dependencies(test_runtime_graph_build footfall_test_components)
 
+# DDS Security: keys made with openssl by scripts/make_security_keys.sh, two processes.
+footfall_add_gtest(NAME test_runtime_dds_security SOURCES test_dds_security.cpp LIBS ${RT_LIBS} TIMEOUT 240)
+target_include_directories(test_runtime_dds_security PRIVATE fixtures)
+add_dependencies(test_runtime_dds_security footfall footfall_test_components)
+
 # A reader written with another vendor's DDS (Cyclone), its types compiled by Cyclone's
 # idlc from the same IDL: proof that any conforming DDS tool can read the graph.
 find_package(CycloneDDS REQUIRED)

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "footfall/runtime/dds_security.hpp"
 #include "footfall/runtime/message_info.hpp"
 #include "footfall/runtime/qos.hpp"
 
@@ -38,6 +39,7 @@ struct DdsOptions {
   int server_id = 0;              ///< kServer: the -i of `fastdds discovery`
   std::vector<std::string> peers; ///< kPeers: unicast addresses of the other hosts
   std::string participant_name = "footfall";
+  DdsSecurity security;           ///< DDS Security (off by default; dds_security.hpp)
 
   /// "" when valid, otherwise what is wrong.
   std::string Validate() const;

@@ -4,6 +4,7 @@
 //   launch:
 //     - arg: {name: walk_speed, default: 0.3, description: "m/s"}   # DeclareLaunchArgument
 //     - dds: {domain_id: 0, transports: [shm, udpv4], discovery: {mode: multicast}}
+//     - security: {enclave: /motion_host, keystore: keys}   # DDS Security (dds_security.hpp)
 //     - clock: {type: wall}            # or sim (simulated time, /clock across hosts)
 //     - node_container:
 //         name: motion_host
@@ -35,6 +36,7 @@
 #include "footfall/runtime/clock.hpp"
 #include "footfall/runtime/component.hpp"
 #include "footfall/runtime/dds_participant.hpp"
+#include "footfall/runtime/dds_security.hpp"
 
 namespace footfall::runtime {
 
@@ -81,6 +83,9 @@ struct LaunchConfig {
   std::vector<LaunchArgument> args;  ///< in declaration order
   DdsOptions dds;
   bool dds_enabled = true;
+  /// The `security:` entry; the Graph resolves it with the ROS_SECURITY_* variables
+  /// (ResolveSecurity) into dds.security when DDS is on.
+  SecurityConfig security;
   ClockType clock = ClockType::kWall;
   std::vector<ContainerConfig> containers;
 
