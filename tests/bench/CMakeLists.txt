@@ -10,4 +10,5 @@ endforeach()
 if(FOOTFALL_WITH_RUNTIME)
   include(${CMAKE_CURRENT_SOURCE_DIR}/bench_bag.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/bench_bridge.cmake)  # the Foxglove bridge (components/bridge)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/bench_security.cmake)  # DDS Security: runtime only too
 endif()

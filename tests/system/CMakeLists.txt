@@ -52,3 +52,10 @@ footfall_add_gtest(NAME test_system_realtime_tick SOURCES test_realtime_tick.cpp
 set_target_properties(test_system_realtime_tick PROPERTIES ENABLE_EXPORTS ON)
 add_dependencies(test_system_realtime_tick footfall_sim_components footfall_mapping_components
                  footfall_planning_components footfall_control_components)
+
+# DDS Security between the hosts: launch_configs/secure/ in two network namespaces, keys
+# from scripts/make_security_keys.sh, outsiders without a valid identity shut out.
+footfall_add_gtest(NAME test_system_secure_two_host SOURCES test_secure_two_host.cpp LIBS footfall_scenario_runner TIMEOUT 240)
+target_include_directories(test_system_secure_two_host PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime/fixtures)
+add_dependencies(test_system_secure_two_host footfall footfall_sim_components footfall_mapping_components
+                 footfall_planning_components footfall_control_components)
