@@ -17,6 +17,7 @@ PACKAGES=(
   libboost-dev                      # Boost.Beast (header-only): the Foxglove WebSocket bridge
   libegl-dev libegl-mesa0 libgl1-mesa-dri   # `footfall scenario --video`: MuJoCo renders offscreen
                                             # through EGL on Mesa's software rasteriser (no display)
+  openssl                           # scripts/make_security_keys.sh: DDS Security keys (its tests)
 )
 
 missing=()

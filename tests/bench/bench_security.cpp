@@ -44,7 +44,7 @@ fr::ContextOptions Options(const std::string& keystore, const std::string& encla
   o.dds.domain_id = kDomain;
   o.dds.shared_memory = false;  // as between two hosts
   o.dds.security = Enclave(keystore, enclave);
-  o.executor_threads = 0;  // inline callbacks
+  o.executor_threads = 0;  // callbacks on the DDS listener thread (kInlineAnyThread)
   return o;
 }
 
@@ -100,7 +100,7 @@ int Pong(const std::string& keystore) {
         p->request_seq(r->seq());
         pub->Publish(std::shared_ptr<const FootstepPlan>(std::move(p)));
       },
-      {fr::Delivery::kInline});
+      {fr::Delivery::kInlineAnyThread});
   pause();  // until the parent kills us
   return 0;
 }
@@ -129,7 +129,7 @@ PingResult Ping(const char* self, const std::string& keystore, int n) {
           at.store(NowUs());
           last.store(p->request_seq());
         },
-        {fr::Delivery::kInline});
+        {fr::Delivery::kInlineAnyThread});
     const double wait_end = NowUs() + 30e6;
     while ((pub->remote_readers() < 1 || sub->remote_writers() < 1) && NowUs() < wait_end)
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -144,7 +144,11 @@ PingResult Ping(const char* self, const std::string& keystore, int n) {
       const double deadline = t0 + 1e6;
       while (last.load() != static_cast<std::uint64_t>(i) && NowUs() < deadline) std::this_thread::yield();
       if (last.load() != static_cast<std::uint64_t>(i)) {
-        ++r.lost;
+        if (++r.lost >= 20) {
+          fmt::print(stderr, "bench_security: 20 requests without a plan ({}); giving up\n",
+                     keystore.empty() ? "plain" : "secure");
+          break;
+        }
         continue;
       }
       if (i >= kWarmup) r.one_way_us.push_back((at.load() - t0) / 2.0);
