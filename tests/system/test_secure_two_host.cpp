@@ -9,14 +9,31 @@
 // never have seen one of their plans (its foreign_plans count, which counts plans from a
 // writer other than its planner, stays 0; the outsiders' writers never match its reader).
 //
+// The link itself: every packet of the motion host's namespace is captured (a packet
+// socket, root; no tshark needed), and no RTPS message from the two hosts may hold a topic
+// name, a type name or a plan's, request's or world state's text, the authentication
+// handshake aside: it carries each host's signed permissions document, topic list
+// included, in plain text, as DDS Security 1.1 specifies (docs/security.md).
+//
 // Flat ground by default (the free-running stepping stones' base rate of about 1 fall in
 // 20 would make a CI test flake; README results); FOOTFALL_SECURE_COURSE=stepping_stones
 // runs it on the stones.
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
+#include <linux/if_ether.h>
+#include <netinet/ip.h>
+#include <netinet/udp.h>
+#include <sys/socket.h>
+#include <sys/time.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
+#include <cerrno>
+#include <cstring>
 #include <functional>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -77,6 +94,58 @@ struct Outsider {
   std::unique_ptr<fr::DdsInspector> inspector;
 };
 
+// Captures the UDP payloads of RTPS messages on every interface of the calling thread's
+// network namespace until Stop().
+class LinkCapture {
+ public:
+  LinkCapture() : fd_(socket(AF_PACKET, SOCK_RAW, htons(ETH_P_ALL))) {
+    if (fd_ < 0) return;
+    timeval tv{0, 100000};
+    setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof(tv));
+    thread_ = std::thread([this] { Run(); });
+  }
+  ~LinkCapture() { Stop(); }
+  bool ok() const { return fd_ >= 0; }
+  /// The RTPS payloads seen (each starts with "RTPS", then version, vendor, GUID prefix).
+  std::vector<std::vector<std::uint8_t>> Stop() {
+    stop_ = true;
+    if (thread_.joinable()) thread_.join();
+    if (fd_ >= 0) close(fd_);
+    fd_ = -1;
+    return std::move(messages_);
+  }
+
+ private:
+  void Run() {
+    std::vector<std::uint8_t> buf(65536);
+    while (!stop_) {
+      const ssize_t n = recv(fd_, buf.data(), buf.size(), 0);
+      if (n <= 0) continue;
+      // Ethernet (veth and loopback alike), IPv4, UDP, then the RTPS message.
+      if (n < 14 + 20 + 8 + 20 || buf[12] != 0x08 || buf[13] != 0x00) continue;
+      const auto* ip = reinterpret_cast<const iphdr*>(buf.data() + 14);
+      if (ip->protocol != IPPROTO_UDP) continue;
+      const std::size_t payload = 14 + ip->ihl * 4u + 8u;
+      if (payload + 20 > static_cast<std::size_t>(n) || std::memcmp(buf.data() + payload, "RTPS", 4) != 0) continue;
+      if (messages_.size() < 200000) messages_.emplace_back(buf.begin() + static_cast<long>(payload), buf.begin() + n);
+    }
+  }
+  int fd_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+  std::vector<std::vector<std::uint8_t>> messages_;
+};
+
+bool Holds(const std::vector<std::uint8_t>& m, const std::string& text) {
+  return std::search(m.begin(), m.end(), text.begin(), text.end()) != m.end();
+}
+
+std::array<std::uint8_t, 12> PrefixOf(const std::vector<std::uint8_t>& m) {
+  std::array<std::uint8_t, 12> p{};
+  std::copy(m.begin() + 8, m.begin() + 20, p.begin());
+  return p;
+}
+
 bool WaitFor(const std::function<bool()>& pred, double seconds) {
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   while (std::chrono::steady_clock::now() < end) {
@@ -105,6 +174,8 @@ TEST(SecureTwoHost, RobotWalksOnSecuredPlansAndOutsidersNeverReachTheController)
       ft::ReadFile(course).find("forbidden_ground: true") != std::string::npos ? "forbid_lowest" : "steppable";
 
   ASSERT_TRUE(net.EnterB());
+  LinkCapture capture;  // in the motion host's namespace: its traffic and the vision host's
+  ASSERT_TRUE(capture.ok()) << "cannot open a packet socket: " << std::strerror(errno);
   fr::ContextOptions o;
   o.dds.domain_id = kDomain;
   o.dds.shared_memory = false;
@@ -164,6 +235,7 @@ TEST(SecureTwoHost, RobotWalksOnSecuredPlansAndOutsidersNeverReachTheController)
   stop = true;
   rogue.join();
   const auto status = watcher.status();
+  const auto messages = capture.Stop();
   ctx.Stop();
   ASSERT_TRUE(finished) << outcome() << logs();
   EXPECT_EQ(watcher.world()->outcome(), "success") << outcome() << logs();
@@ -179,6 +251,34 @@ TEST(SecureTwoHost, RobotWalksOnSecuredPlansAndOutsidersNeverReachTheController)
       for (const auto& e : t.endpoints)
         EXPECT_EQ(e.participant_guid, out.participant->guid_prefix()) << "an outsider discovered " << t.dds_name;
   }
+  // The link: what the hosts sent (every RTPS message whose GUID prefix is none of this
+  // process's participants) holds no readable name or text, except the PKI-DH handshake:
+  // DDS Security 1.1 sends the permissions document (c.perm, signed, not encrypted) in the
+  // handshake request and reply, and it lists the topics. Those messages are counted apart;
+  // their plain text also shows that the capture would read a name if one were there.
+  std::vector<std::array<std::uint8_t, 12>> ours{ctx.dds()->guid_prefix_bytes()};
+  for (const auto& out : outsiders) ours.push_back(out.participant->guid_prefix_bytes());
+  const std::vector<std::string> readable = {"rt/planning", "rt/sim/world", "rt/terrain", "rt/clock", "footfall::msg",
+                                             "stance_foot", "base_level"};
+  std::size_t from_hosts = 0, handshakes = 0, handshakes_with_names = 0;
+  std::map<std::string, int> leaks;
+  for (const auto& m : messages) {
+    if (std::find(ours.begin(), ours.end(), PrefixOf(m)) != ours.end()) continue;
+    ++from_hosts;
+    if (Holds(m, "DDS:Auth:PKI-DH")) {
+      ++handshakes;
+      handshakes_with_names += Holds(m, "rt/planning/footsteps");
+      continue;
+    }
+    for (const auto& text : readable)
+      if (Holds(m, text)) ++leaks[text];
+  }
+  std::printf("[secure] link: %zu RTPS messages captured, %zu from the hosts, %zu of them PKI-DH handshake messages "
+              "(%zu carrying the permissions' topic names)\n",
+              messages.size(), from_hosts, handshakes, handshakes_with_names);
+  EXPECT_GT(from_hosts, 1000u) << "the capture saw too little of the hosts' traffic to judge";
+  EXPECT_GT(handshakes_with_names, 0u) << "the capture never read the handshake's plain text: it cannot judge";
+  for (const auto& [text, count] : leaks) ADD_FAILURE() << count << " messages from the hosts hold '" << text << "'";
   EXPECT_NE(motion.Output().find("DDS Security on: enclave /motion_host"), std::string::npos) << logs();
   EXPECT_NE(vision.Output().find("DDS Security on: enclave /vision_host"), std::string::npos) << logs();
 }
