@@ -97,8 +97,10 @@ VISION_SUBSCRIBE=(/sim/world /clock /planning/request /camera/depth/image_raw /c
                   /vio/pose /vio/camera_pose /terrain/map)
 MOTION_PUBLISH=(/robot/state /sim/world /clock /goal_pose /robot/command /planning/request
                 /controller/status /diagnostics)
+# The motion host also reads what `footfall scenario --two-host`'s observer watches in its
+# process (the requests, the world state and the vision host's map).
 MOTION_SUBSCRIBE=(/planning/footsteps /controller/walk /robot/state /robot/command /controller/status
-                  /goal_pose /clock)
+                  /goal_pose /clock /planning/request /sim/world /terrain/map)
 OPERATOR_PUBLISH=(/controller/walk)
 
 # enclave NAME PUBLISH_XML SUBSCRIBE_XML: key, certificate and signed permissions.

@@ -43,6 +43,7 @@
 #include "footfall_msgs/types.hpp"
 #include "netns_pair.hpp"
 #include "plan_fixture.hpp"
+#include "scenario_run.hpp"
 #include "security_keys.hpp"
 
 namespace fr = footfall::runtime;
@@ -281,4 +282,38 @@ TEST(SecureTwoHost, RobotWalksOnSecuredPlansAndOutsidersNeverReachTheController)
   for (const auto& [text, count] : leaks) ADD_FAILURE() << count << " messages from the hosts hold '" << text << "'";
   EXPECT_NE(motion.Output().find("DDS Security on: enclave /motion_host"), std::string::npos) << logs();
   EXPECT_NE(vision.Output().find("DDS Security on: enclave /vision_host"), std::string::npos) << logs();
+}
+
+// `footfall scenario --two-host` secured by the environment alone, as a ROS 2 user would:
+// ROS_SECURITY_ENABLE=true and ROS_SECURITY_KEYSTORE; the runner's process (container
+// motion_host, with the runner's observer) and the vision host child (--container
+// vision_host) take the enclaves of their container names.
+TEST(SecureTwoHost, ScenarioRunnerTwoHostSecuredByTheEnvironment) {
+  {
+    footfall::sim::NetnsPair probe(std::to_string(getpid() % 100000) + "p", 237);
+    if (!probe.Available()) GTEST_SKIP() << "two network namespaces: " << probe.why() << "; skipped";
+  }
+  std::string log;
+  const std::string keystore = ft::MakeKeystore("secure_scenario", &log);
+  ASSERT_FALSE(keystore.empty()) << log;
+  setenv("ROS_SECURITY_ENABLE", "true", 1);
+  setenv("ROS_SECURITY_KEYSTORE", keystore.c_str(), 1);
+  footfall::sim::ScenarioRunOptions o;
+  o.scenario_path = FOOTFALL_SOURCE_DIR "/launch_configs/scenarios/flat.yaml";
+  o.graph_path = FOOTFALL_SOURCE_DIR "/launch_configs/default.yaml";
+  o.two_host = true;
+  o.progress = false;
+  o.footfall_binary = kFootfall;
+  o.work_dir = ft::TempDir("secure_scenario");
+  const auto r = footfall::sim::RunScenario(o);
+  unsetenv("ROS_SECURITY_ENABLE");
+  unsetenv("ROS_SECURITY_KEYSTORE");
+  // A plain motion host would never match the secured vision host (the run would throw
+  // "the vision host did not join"), so a walk shows both were secured.
+  const std::string vision_log = ft::ReadFile(r.vision_host_log);
+  EXPECT_EQ(r.mode, "two-host (two network namespaces, multicast discovery)");
+  EXPECT_EQ(r.outcome, "success") << r.reason << "\nvision host:\n" << vision_log;
+  EXPECT_NE(vision_log.find("DDS Security on: enclave /vision_host (" + keystore + "/enclaves/vision_host)"),
+            std::string::npos)
+      << vision_log;
 }
