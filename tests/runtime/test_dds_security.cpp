@@ -278,7 +278,7 @@ TEST_F(SecuredDds, InProcessDeliveryStaysZeroCopyAndNeverReachesDds) {
 
 TEST_F(SecuredDds, OperatorMayReadPlansButNotPublishThem) {
   fr::DdsOptions o;
-  o.domain_id = 62;
+  o.domain_id = 71;  // the bag tests use 61-66
   o.shared_memory = false;
   o.security = ft::Enclave(keystore_, "operator");
   fr::DdsParticipant operator_participant(o);
@@ -345,7 +345,7 @@ std::vector<std::string> Lines(const std::string& file) {
 }  // namespace
 
 TEST_F(SecuredDds, TwoHostsTalkAndOutsidersSeeAndReachNothing) {
-  constexpr int kDomain = 63, kPlans = 60;
+  constexpr int kDomain = 72, kPlans = 60;
   const std::string dir = ft::TempDir("secured_hosts");
   const std::string out_file = dir + "/received.txt";
   ft::WriteFile(dir + "/vision.yaml", SecuredTalker(kDomain, kPlans, keystore_));
@@ -408,7 +408,7 @@ TEST_F(SecuredDds, TwoHostsTalkAndOutsidersSeeAndReachNothing) {
 }
 
 TEST_F(SecuredDds, OperatorInspectsASecuredGraphWithFootfallTopic) {
-  constexpr int kDomain = 64;
+  constexpr int kDomain = 73;
   const std::string dir = ft::TempDir("secured_inspect");
   ft::WriteFile(dir + "/vision.yaml", SecuredTalker(kDomain, 100000, keystore_));
   ft::ChildProcess vision({kFootfall, "run", dir + "/vision.yaml", "--duration", "60"}, dir + "/vision.log");

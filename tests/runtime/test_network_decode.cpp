@@ -172,7 +172,7 @@ class PlanListener : public fr::Component {
 TEST(NetworkDecode, MalformedSampleFromAnotherParticipantIsRefusedAndTheReaderLives) {
   fr::ContextOptions o;
   o.executor_threads = 2;
-  o.dds.domain_id = 93;  // a domain no other test uses
+  o.dds.domain_id = 88;  // a domain no other test uses (93 and 94 are the clock-offset test's)
   o.dds.udpv4 = false;   // shared memory only: stays on this host
   fr::Context ctx(o);
   PlanListener listener(Named(&ctx, "listener"));
