@@ -182,7 +182,7 @@ TEST(NetworkDecode, MalformedSampleFromAnotherParticipantIsRefusedAndTheReaderLi
   pqos.transport().use_builtin_transports = false;
   pqos.transport().user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
   auto* factory = fdds::DomainParticipantFactory::get_instance();
-  fdds::DomainParticipant* other = factory->create_participant(93, pqos);
+  fdds::DomainParticipant* other = factory->create_participant(o.dds.domain_id, pqos);
   ASSERT_NE(other, nullptr);
   const std::string type_name = fr::MessageTraits<FootstepPlan>::kDdsTypeName;
   fdds::TypeSupport ts(new RawBytesType(type_name));
