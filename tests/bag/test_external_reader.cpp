@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "bag_test_files.hpp"
+#include "npm_scratch.hpp"
 #include "plan_fixture.hpp"
 #include "footfall/bag/crc32.hpp"
 #include "footfall/bag/mcap_reader.hpp"
@@ -21,46 +22,13 @@ namespace ft = footfall::test;
 
 namespace {
 
-std::string Shell(const std::string& cmd, int* code) {
-  std::string out;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) {
-    *code = -1;
-    return out;
-  }
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof(buf), p)) > 0) out.append(buf, n);
-  const int status = pclose(p);
-  *code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
-}
-
-// The scratch folder with @mcap/core installed, or "" with *why set.
+// The scratch folder with the reference client installed, or "" with *why set.
 std::string McapCoreFolder(std::string* why) {
-  int code = 0;
-  Shell("command -v node >/dev/null && command -v npm >/dev/null", &code);
-  if (code != 0) {
-    *why = "node or npm is not installed (Debian: apt-get install nodejs npm)";
-    return "";
-  }
-  const std::string dir = std::string(FOOTFALL_BINARY_DIR) + "/bag_npm";
-  if (!std::filesystem::exists(dir + "/node_modules/@mcap/core/package.json") ||
-      !std::filesystem::exists(dir + "/node_modules/@mcap/support/package.json") ||
-      !std::filesystem::exists(dir + "/node_modules/@foxglove/rosmsg2-serialization/package.json")) {
-    std::filesystem::create_directories(dir);
-    const std::string log = Shell("cd '" + dir + "' && (test -f package.json || npm init -y >/dev/null) && " +
-                                    "timeout 240 npm install --no-audit --no-fund --loglevel=error " +
-                                    "@mcap/core@2 @mcap/support@1 @foxglove/crc @foxglove/ros2idl-parser " +
-                                    "@foxglove/rosmsg2-serialization 2>&1",
-                                &code);
-    if (code != 0) {
-      *why = "npm could not install @mcap/core (registry unreachable?): " + log.substr(0, 500);
-      return "";
-    }
-  }
-  std::filesystem::copy_file(std::string(FOOTFALL_SOURCE_DIR) + "/tests/bag/read_with_mcap_core.mjs",
-                             dir + "/read_with_mcap_core.mjs", std::filesystem::copy_options::overwrite_existing);
+  const std::string dir = footfall::test::NpmScratchFolder(std::string(FOOTFALL_BINARY_DIR) + "/bag_npm",
+                                                           {"@mcap/core@2", "@mcap/support@1", "@foxglove/crc", "@foxglove/ros2idl-parser", "@foxglove/rosmsg2-serialization"}, why);
+  if (dir.empty()) return dir;
+  std::filesystem::copy_file(std::string(FOOTFALL_SOURCE_DIR) + "/tests/bag/read_with_mcap_core.mjs", dir + "/read_with_mcap_core.mjs",
+                             std::filesystem::copy_options::overwrite_existing);
   return dir;
 }
 
@@ -103,7 +71,7 @@ TEST(ExternalReader, McapCoreReadsOurFilesAndTheirCrcs) {
   std::string cmd = "cd '" + npm + "' && node read_with_mcap_core.mjs";
   for (const auto& f : files) cmd += " '" + f + "'";
   int code = 0;
-  const std::string out = Shell(cmd + " 2>&1", &code);
+  const std::string out = footfall::test::Shell(cmd + " 2>&1", &code);
   ASSERT_EQ(code, 0) << out;
   const auto json = nlohmann::json::parse(out);
   for (const auto& f : files) {

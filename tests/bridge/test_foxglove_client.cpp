@@ -19,6 +19,7 @@
 #include "footfall/runtime/component.hpp"
 #include "footfall/runtime/context.hpp"
 #include "footfall_msgs/types.hpp"
+#include "npm_scratch.hpp"
 #include "plan_fixture.hpp"
 
 namespace fr = footfall::runtime;
@@ -26,43 +27,11 @@ namespace fb = footfall::bridge;
 
 namespace {
 
-std::string Shell(const std::string& cmd, int* code) {
-  std::string out;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) {
-    *code = -1;
-    return out;
-  }
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof(buf), p)) > 0) out.append(buf, n);
-  const int status = pclose(p);
-  *code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
-}
-
-// The scratch folder with the client installed, or "" with *why set.
+// The scratch folder with the reference client installed, or "" with *why set.
 std::string ClientFolder(std::string* why) {
-  int code = 0;
-  Shell("command -v node >/dev/null && command -v npm >/dev/null", &code);
-  if (code != 0) {
-    *why = "node or npm is not installed (Debian: apt-get install nodejs npm)";
-    return "";
-  }
-  const std::string dir = std::string(FOOTFALL_BINARY_DIR) + "/bridge_npm";
-  if (!std::filesystem::exists(dir + "/node_modules/@foxglove/ws-protocol/package.json") ||
-      !std::filesystem::exists(dir + "/node_modules/ws/package.json") ||
-      !std::filesystem::exists(dir + "/node_modules/@foxglove/rosmsg2-serialization/package.json")) {
-    std::filesystem::create_directories(dir);
-    const std::string log = Shell("cd '" + dir + "' && (test -f package.json || npm init -y >/dev/null) && " +
-                                      "timeout 240 npm install --no-audit --no-fund --loglevel=error " +
-                                      "@foxglove/ws-protocol@0.8 ws@8 @foxglove/ros2idl-parser @foxglove/rosmsg2-serialization 2>&1",
-                                  &code);
-    if (code != 0) {
-      *why = "npm could not install @foxglove/ws-protocol (registry unreachable?): " + log.substr(0, 500);
-      return "";
-    }
-  }
+  const std::string dir = footfall::test::NpmScratchFolder(std::string(FOOTFALL_BINARY_DIR) + "/bridge_npm",
+                                                           {"@foxglove/ws-protocol@0.8", "ws@8", "@foxglove/ros2idl-parser", "@foxglove/rosmsg2-serialization"}, why);
+  if (dir.empty()) return dir;
   std::filesystem::copy_file(std::string(FOOTFALL_SOURCE_DIR) + "/tests/bridge/foxglove_client.mjs", dir + "/foxglove_client.mjs",
                              std::filesystem::copy_options::overwrite_existing);
   return dir;
@@ -126,7 +95,7 @@ TEST(FoxgloveClient, ListsChannelsSubscribesAndDecodesAPlan) {
     }
   });
   int code = 0;
-  const std::string out = Shell("cd '" + npm + "' && node foxglove_client.mjs ws://127.0.0.1:" + std::to_string(bridge.port()) +
+  const std::string out = footfall::test::Shell("cd '" + npm + "' && node foxglove_client.mjs ws://127.0.0.1:" + std::to_string(bridge.port()) +
                                     " /planning/footsteps /tf 2>&1",
                                 &code);
   done = true;
