@@ -24,6 +24,7 @@ add_library(footfall_runtime SHARED
   src/parameters.cpp
   src/periodic_loop.cpp
   src/qos.cpp
+  src/realtime_log_relay.cpp
   src/sim_clock_driver.cpp
   src/timers.cpp)
 target_include_directories(footfall_runtime PUBLIC

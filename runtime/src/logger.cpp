@@ -3,6 +3,7 @@
 #include <mutex>
 
 #include "log_output.hpp"
+#include "realtime_log_relay.hpp"
 
 namespace footfall::runtime {
 
@@ -10,10 +11,11 @@ Logger GetLogger(const std::string& name) {
   static std::mutex mutex;
   std::lock_guard<std::mutex> lock(mutex);
   if (auto existing = spdlog::get(name)) return existing;
-  const auto sinks = detail::SharedLogSinks();
-  auto logger = std::make_shared<spdlog::logger>(name, sinks.begin(), sinks.end());
+  // One sink, the relay: it writes to the shared outputs at once, or, on a real-time
+  // thread, hands the line to its relay thread (realtime_log_relay.hpp).
+  auto logger = std::make_shared<spdlog::logger>(name, detail::TheRealtimeLogRelay());
   logger->set_level(detail::RecordLevel());
-  // Off the real-time path (see logger.hpp): each line is written out at once, so the log
+  // Each line is written out at once (by the relay, for a real-time thread's), so the log
   // file of a run that crashed still ends with its last line.
   logger->flush_on(spdlog::level::trace);
   spdlog::register_logger(logger);

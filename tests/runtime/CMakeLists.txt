@@ -69,3 +69,6 @@ add_dependencies(test_runtime_processes cyclone_plan_reader)
 footfall_add_gtest(NAME test_runtime_allocations SOURCES test_allocations.cpp LIBS ${RT_LIBS})
 # Defines sched_yield (counting per thread), so it is a binary of its own.
 footfall_add_gtest(NAME test_runtime_deactivation SOURCES test_deactivation.cpp LIBS ${RT_LIBS})
+
+# Log lines on a real-time loop: no lock, no allocation on that thread (own operator new).
+footfall_add_gtest(NAME test_runtime_realtime_log SOURCES test_realtime_log.cpp LIBS ${RT_LIBS} ${CMAKE_DL_LIBS})
