@@ -57,10 +57,17 @@ PeriodicLoop::~PeriodicLoop() {
   }
 }
 
+namespace {
+// The wall loop whose thread this is. Stop() and Start() from inside a tick ask this, not
+// thread_: the new thread may tick (and Stop() itself) before Start() has finished
+// assigning thread_ (ThreadSanitizer found the race).
+thread_local const PeriodicLoop* t_current_wall_loop = nullptr;
+}  // namespace
+
 void PeriodicLoop::Start() {
   if (running_.exchange(true)) return;
   if (thread_.joinable()) {  // stopped from its own tick before
-    if (thread_.get_id() == std::this_thread::get_id()) {
+    if (t_current_wall_loop == this) {
       running_ = false;  // the old thread is still in this tick: it cannot be restarted from here
       logger_->error("Start() from inside its own tick after Stop(): ignored");
       return;
@@ -89,7 +96,8 @@ void PeriodicLoop::Stop() {
   }
   // From its own tick: the thread sees stop_ after this tick and ends; the destructor or
   // the next Start() joins it.
-  if (thread_.joinable() && thread_.get_id() != std::this_thread::get_id()) thread_.join();
+  if (t_current_wall_loop == this) return;
+  if (thread_.joinable()) thread_.join();
 }
 
 void PeriodicLoop::RunTick(std::uint64_t index, Time deadline, Time now) {
@@ -139,6 +147,7 @@ void FollowRealtimeRelayPriority(int* applied) {
 }
 
 void PeriodicLoop::ThreadMain() {
+  t_current_wall_loop = this;
   pthread_setname_np(pthread_self(), name_.substr(0, 15).c_str());
   // Asked for, granted or not: code on this thread keeps to the real-time rules either way,
   // so a machine without CAP_SYS_NICE runs the same code path as the robot.

@@ -68,12 +68,22 @@ using footfall::test::Named;
 using footfall::msg::RobotState;
 
 
+// ThreadSanitizer brings its own allocator and its operator new wins over this file's, so
+// nothing here can count: the release and asan builds run these tests.
+#if defined(__SANITIZE_THREAD__)
+#define SKIP_UNDER_TSAN() GTEST_SKIP() << "ThreadSanitizer replaces operator new: counted in the release and asan builds"
+#else
+#define SKIP_UNDER_TSAN() (void)0
+#endif
+
 TEST(Allocations, TheCounterSeesAnAllocation) {
+  SKIP_UNDER_TSAN();
   // The counter itself works (else every zero below would mean nothing).
   EXPECT_GE(CountAllocations([] { delete new int(3); }), 1);
 }
 
 TEST(Allocations, InlineDeliveryWithMessageInfoAllocatesNothing) {
+  SKIP_UNDER_TSAN();
   fr::ContextOptions o;
   o.enable_dds = false;
   o.executor_threads = 0;
@@ -106,6 +116,7 @@ TEST(Allocations, InlineDeliveryWithMessageInfoAllocatesNothing) {
 }
 
 TEST(Allocations, SimulatedTickWithObserversTimersAndLoopsAllocatesNothing) {
+  SKIP_UNDER_TSAN();
   fr::ContextOptions o;
   o.enable_dds = false;
   o.clock = fr::ClockType::kSimulated;
@@ -139,6 +150,7 @@ TEST(Allocations, SimulatedTickWithObserversTimersAndLoopsAllocatesNothing) {
 }
 
 TEST(Allocations, QueuedInProcessDeliveryAllocatesNothingAfterWarmUp) {
+  SKIP_UNDER_TSAN();
   fr::ContextOptions o;
   o.enable_dds = false;
   o.executor_threads = 0;

@@ -122,7 +122,9 @@ TEST(RealtimeLog, LinesFromARealtimeLoopTakeNoLockAllocateNothingAndAllArriveInO
   fr::SetLogFile("");
 
   EXPECT_EQ(g_locks.load(), 0u) << "blocking locks taken by log lines on the real-time loop";
+#if !defined(__SANITIZE_THREAD__)  // ThreadSanitizer's operator new wins over this file's
   EXPECT_EQ(g_allocs.load(), 0u) << "allocations made by log lines on the real-time loop";
+#endif
   std::vector<int> ticks;
   for (const auto& line : ReadLines(path)) {
     const auto at = line.find("tick ");
