@@ -20,7 +20,7 @@ function(footfall_add_gtest)
     add_custom_target(tests_${area})
   endif()
   add_dependencies(tests_${area} ${T_NAME})
-  add_executable(${T_NAME} ${T_SOURCES})
+  add_executable(${T_NAME} ${T_SOURCES} ${FOOTFALL_TSAN_DEFAULTS_SOURCE})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${T_NAME} PRIVATE
     FOOTFALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -48,6 +48,19 @@ if(FOOTFALL_SANITIZER STREQUAL "address,undefined")
   endif()
 elseif(FOOTFALL_SANITIZER STREQUAL "thread")
   set(_ff_san -fsanitize=thread -fno-omit-frame-pointer)
+  # tests/sanitizers/tsan.supp, compiled into every test executable as
+  # __tsan_default_suppressions(): gtest_discover_tests runs each executable at build time,
+  # where the test preset's TSAN_OPTIONS do not reach, and an uninstrumented library's
+  # report at load (OpenNI2, under PCL's io) would fail the build.
+  file(STRINGS ${PROJECT_SOURCE_DIR}/tests/sanitizers/tsan.supp _ff_supp REGEX "^[a-z_]+:")
+  list(JOIN _ff_supp "\\n" _ff_supp_text)
+  file(WRITE ${CMAKE_BINARY_DIR}/tsan_default_suppressions.cpp.in
+    "// Generated from tests/sanitizers/tsan.supp by cmake/FootfallSanitizers.cmake.\n"
+    "extern \"C\" const char* __tsan_default_suppressions() { return \"${_ff_supp_text}\\n\"; }\n")
+  configure_file(${CMAKE_BINARY_DIR}/tsan_default_suppressions.cpp.in
+                 ${CMAKE_BINARY_DIR}/tsan_default_suppressions.cpp COPYONLY)
+  set(FOOTFALL_TSAN_DEFAULTS_SOURCE ${CMAKE_BINARY_DIR}/tsan_default_suppressions.cpp)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/sanitizers/tsan.supp)
 elseif(NOT FOOTFALL_SANITIZER STREQUAL "")
   message(FATAL_ERROR "FOOTFALL_SANITIZER must be '', 'address,undefined' or 'thread', "
     "not '${FOOTFALL_SANITIZER}'")

@@ -117,7 +117,11 @@ class FootstepPlannerComponentTest : public ::testing::Test {
   virtual std::map<std::string, runtime::ParameterValue> Params() const { return {}; }
 
   void SetUp() override {
-    planner_ = &g_.Add("footfall::planning::FootstepPlannerComponent", "footstep_planner", Params());
+    // The sample budget bounds every search, not the wall clock (as in lock step): a slow
+    // build (ThreadSanitizer drew 15 of 6000 samples in the default 1.5 ms) plans the same.
+    auto params = Params();
+    params.emplace("time_budget_us", 1e7);
+    planner_ = &g_.Add("footfall::planning::FootstepPlannerComponent", "footstep_planner", params);
     log_ = std::make_unique<LogCapture>(planner_->logger());
     map_pub_ = &g_.Pub<footfall::msg::TerrainMap>("/terrain/map", QosProfile::Reliable(1));
     vio_pub_ = &g_.Pub<geometry_msgs::msg::PoseStamped>("/vio/pose", QosProfile::BestEffort(10));
