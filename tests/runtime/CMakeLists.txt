@@ -12,6 +12,7 @@ footfall_add_gtest(NAME test_runtime_topics SOURCES test_topics.cpp LIBS ${RT_LI
 footfall_add_gtest(NAME test_runtime_executors SOURCES test_executors.cpp LIBS ${RT_LIBS})
 footfall_add_gtest(NAME test_runtime_dds_send_queue SOURCES test_dds_send_queue.cpp LIBS ${RT_LIBS})
 footfall_add_gtest(NAME test_runtime_read_mostly SOURCES test_read_mostly.cpp LIBS ${RT_LIBS})
+footfall_add_gtest(NAME test_runtime_bounded_mpsc_ring SOURCES test_bounded_mpsc_ring.cpp LIBS ${RT_LIBS})
 footfall_add_gtest(NAME test_runtime_network_decode SOURCES test_network_decode.cpp LIBS ${RT_LIBS})
 target_include_directories(test_runtime_network_decode PRIVATE fixtures)
 footfall_add_gtest(NAME test_runtime_launch_config SOURCES test_launch_config.cpp LIBS ${RT_LIBS})

@@ -6,8 +6,8 @@
 // executor's mutexes, which the real-time thread must not share with normal threads.
 // Inline subscriptions still run on the publisher's thread, zero copy.
 //
-// Push() takes no lock and allocates nothing: a bounded ring of slots, each with a sequence
-// number (D. Vyukov's bounded queue), and a POSIX semaphore to wake the sender (sem_post
+// Push() takes no lock and allocates nothing: a BoundedMpscRing (D. Vyukov's bounded
+// queue), and a POSIX semaphore to wake the sender (sem_post
 // only enters the kernel when the sender sleeps, and never blocks). A full ring refuses the
 // newest sample and counts it: a send queue that backs up means the network is slower than
 // the loop, and the loop must not wait for it. The sender keeps a reference to each queued
@@ -25,6 +25,7 @@
 #include <thread>
 #include <vector>
 
+#include "footfall/runtime/bounded_mpsc_ring.hpp"
 #include "footfall/runtime/message_info.hpp"
 
 namespace footfall::runtime {
@@ -60,21 +61,16 @@ class DdsSendQueue {
   std::thread::id sender_thread() const { return thread_.get_id(); }
 
  private:
-  struct Slot {
-    std::atomic<std::size_t> seq{0};
+  struct Entry {
     std::shared_ptr<const void> sample;
     bool to_dds = true, to_local = false;
     MessageInfo info;
   };
   void Run();
-  bool PopInto(std::shared_ptr<const void>* out, Slot* flags);
-
   DdsWriter* writer_;
   DeliverLocal deliver_local_;
   std::string name_;
-  std::vector<Slot> slots_;
-  std::atomic<std::size_t> head_{0};  // next position to fill (producers)
-  std::size_t tail_ = 0;               // next position to send (the sender only)
+  BoundedMpscRing<Entry, kCapacity> ring_;
   sem_t items_;
   std::atomic<bool> stop_{false};
   std::atomic<std::uint64_t> sent_{0}, failed_{0}, dropped_{0};
