@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstring>
 
 #include "footfall/runtime/component.hpp"
@@ -97,6 +98,19 @@ void Diagnostics::Defer(const char* what, bool is_reject, std::uint64_t n) {
 
 void Diagnostics::FoldDeferred() {
   if (!any_deferred_.exchange(false, std::memory_order_acq_rel)) return;
+  if (const int state = deferred_error_.load(std::memory_order_acquire); state != kNoDeferredError) {
+    const std::uint32_t seq = deferred_error_seq_.load(std::memory_order_acquire);
+    char text[kMaxReasonChars];
+    const std::size_t n = std::min(deferred_error_size_.load(std::memory_order_relaxed), kMaxReasonChars);
+    for (std::size_t i = 0; i < n; ++i) text[i] = deferred_error_text_[i].load(std::memory_order_relaxed);
+    int expected = state;
+    if ((seq & 1u) == 0 && deferred_error_seq_.load(std::memory_order_acquire) == seq &&
+        deferred_error_.compare_exchange_strong(expected, kNoDeferredError)) {
+      ApplyError(state == kDeferredSet, std::string_view(text, n));
+    } else {
+      any_deferred_.store(true, std::memory_order_release);  // written meanwhile: next fold
+    }
+  }
   for (auto& slot : deferred_) {
     if (!slot.ready.load(std::memory_order_acquire)) continue;
     const std::uint64_t n = slot.n.exchange(0, std::memory_order_acq_rel);
@@ -143,16 +157,47 @@ std::uint64_t Diagnostics::Count(const char* what, std::uint64_t n) {
   return e.total;
 }
 
+void Diagnostics::ApplyError(bool set, std::string_view message) {
+  error_ = set;
+  if (set)
+    error_message_.assign(Cut(message));
+  else
+    error_message_.clear();
+}
+
+// The real-time thread's half: one writer (the tick), lock-free, allocation-free.
+void Diagnostics::DeferError(bool set, std::string_view message) {
+  const std::string_view text = Cut(message);
+  deferred_error_seq_.fetch_add(1, std::memory_order_acq_rel);  // odd: writing
+  for (std::size_t i = 0; i < text.size(); ++i) deferred_error_text_[i].store(text[i], std::memory_order_relaxed);
+  deferred_error_size_.store(set ? text.size() : 0, std::memory_order_relaxed);
+  deferred_error_seq_.fetch_add(1, std::memory_order_acq_rel);  // even: done
+  deferred_error_.store(set ? kDeferredSet : kDeferredClear, std::memory_order_release);
+  any_deferred_.store(true, std::memory_order_release);
+}
+
 void Diagnostics::SetError(std::string_view message) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  error_ = true;
-  error_message_.assign(Cut(message));
+  std::unique_lock<std::mutex> lock(mutex_, std::defer_lock);
+  if (!OnRealtimeThread()) {
+    lock.lock();
+  } else if (!lock.try_lock()) {
+    DeferError(true, message);
+    return;
+  }
+  deferred_error_.store(kNoDeferredError, std::memory_order_relaxed);  // this call is newer
+  ApplyError(true, message);
 }
 
 void Diagnostics::ClearError() {
-  std::lock_guard<std::mutex> lock(mutex_);
-  error_ = false;
-  error_message_.clear();
+  std::unique_lock<std::mutex> lock(mutex_, std::defer_lock);
+  if (!OnRealtimeThread()) {
+    lock.lock();
+  } else if (!lock.try_lock()) {
+    DeferError(false, {});
+    return;
+  }
+  deferred_error_.store(kNoDeferredError, std::memory_order_relaxed);
+  ApplyError(false, {});
 }
 
 // Totals include counts deferred by a real-time caller and not folded in yet.

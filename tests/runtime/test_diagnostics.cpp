@@ -11,6 +11,7 @@
 
 #include "child_process.hpp"
 #include "footfall/runtime/component.hpp"
+#include "footfall/runtime/periodic_loop.hpp"
 
 // Allocations made by the thread that asked for counting (this binary only). g++ 12 sees
 // the replaced new and delete inlined into one function and warns that free() meets a
@@ -218,6 +219,43 @@ TEST_F(DiagnosticsTest, TwoThreadsRejectingAreCountedExactly) {
   EXPECT_LE(seen, 2u * kN);
   const DiagnosticStatus s = diag().TakeStatus();
   EXPECT_EQ(Value(s, "rejected.shared"), std::to_string(2 * kN));
+}
+
+// The robot's tick sets and clears the controller's error (planner lost, planner back)
+// without waiting for the status timer's lock: a real-time caller that finds it taken
+// leaves the state for the next caller. Whatever interleaving, the newest state wins.
+TEST_F(DiagnosticsTest, ErrorStateFromARealtimeLoopNeverWaitsAndTheNewestWins) {
+  fr::WallClock clock;
+  fr::RealtimeOptions rt;
+  rt.sched_fifo = true;  // granted or not, the loop keeps the real-time rules
+  constexpr int kTicks = 2000;
+  std::atomic<int> n{0};
+  fr::PeriodicLoop loop(
+      "rt_diag", 100'000,
+      [&](const fr::TickInfo&) {
+        const int k = n.load();
+        if (k >= kTicks) return;
+        if (k == kTicks - 1)
+          diag().SetError("planner lost: the newest state");
+        else if (k % 2 == 0)
+          diag().SetError("planner lost at tick " + std::to_string(k));
+        else
+          diag().ClearError();
+        n.store(k + 1);
+      },
+      &clock, rt);
+  loop.Start();
+  int taken = 0;
+  while (n.load() < kTicks) {  // the status is taken meanwhile, as the timer would
+    diag().TakeStatus();
+    ++taken;
+  }
+  loop.Stop();
+  const DiagnosticStatus s = diag().TakeStatus();
+  EXPECT_EQ(s.level(), fr::Diagnostics::kError);
+  EXPECT_EQ(s.message(), "planner lost: the newest state") << "after " << taken << " statuses taken meanwhile";
+  diag().ClearError();
+  EXPECT_EQ(diag().TakeStatus().level(), fr::Diagnostics::kOk) << "a normal thread's call is newer than any deferred one";
 }
 
 TEST_F(DiagnosticsTest, RejectDoesNotAllocateOnceItsKeyIsKnown) {

@@ -121,6 +121,16 @@ class Diagnostics {
   std::array<DeferredSlot, kDeferredSlots> deferred_;
   std::atomic<std::uint64_t> deferred_lost_{0};  // every slot taken by other keys (counted)
   std::atomic<bool> any_deferred_{false};
+  // SetError / ClearError from a real-time caller that found mutex_ taken: the newest state
+  // waits here for the next fold. The text is written under a sequence count (odd while the
+  // caller writes); a fold that sees the count move leaves it for the next one.
+  enum DeferredError : int { kNoDeferredError = 0, kDeferredSet = 1, kDeferredClear = 2 };
+  std::atomic<int> deferred_error_{kNoDeferredError};
+  std::atomic<std::uint32_t> deferred_error_seq_{0};
+  std::atomic<std::size_t> deferred_error_size_{0};
+  std::array<std::atomic<char>, kMaxReasonChars> deferred_error_text_{};
+  void DeferError(bool set, std::string_view message);
+  void ApplyError(bool set, std::string_view message);  // mutex_ held
   std::vector<Entry> entries_;
   std::uint64_t rejected_in_period_ = 0;
   int last_entry_ = -1;  // the entry of the last rejection
