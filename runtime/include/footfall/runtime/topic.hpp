@@ -121,14 +121,16 @@ class SubscriptionCore : public std::enable_shared_from_this<SubscriptionCore<T>
   void Deliver(const std::shared_ptr<const T>& msg, const MessageInfo& info) {
     if (!gate_.open()) return;
     received_.fetch_add(1, std::memory_order_relaxed);
-    if (!delivered_any_.load(std::memory_order_relaxed)) delivered_any_.store(true, std::memory_order_relaxed);
     if (RunsInline(info)) {
-      Invoke(msg, info);
+      Invoke(msg, info, /*marks_delivered=*/true);
       return;
     }
     bool schedule = false;  // queued, or inline fed from DDS: to the strand
     {
       std::lock_guard<std::mutex> lock(mutex_);
+      // Marked with the sample in the queue, under the lock DeliverLatched takes: a joiner
+      // that skips its latched sample for this one finds it queued.
+      delivered_any_.store(true, std::memory_order_relaxed);
       schedule = Enqueue(msg, info);
     }
     if (schedule) ScheduleDrain();
@@ -136,7 +138,10 @@ class SubscriptionCore : public std::enable_shared_from_this<SubscriptionCore<T>
 
   /// The latched sample for a late joiner (from Topic::Add): delivered only if nothing
   /// reached this subscription first, so it arrives once, and never after a newer sample
-  /// (for queued delivery; inline callbacks from two threads may interleave).
+  /// (for queued delivery; inline callbacks from two threads may interleave). Either way
+  /// the joiner gets a sample: the latched one, or the newer one that came first, already
+  /// running (inline) or queued with a drain posted before this returns (queued: the next
+  /// RunUntilIdle of a lock-step driver runs it).
   void DeliverLatched(const std::shared_ptr<const T>& msg, const MessageInfo& info) {
     if (!gate_.open()) return;
     if (delivery_ != Delivery::kQueued) {
@@ -148,9 +153,15 @@ class SubscriptionCore : public std::enable_shared_from_this<SubscriptionCore<T>
     bool schedule = false;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      if (delivered_any_.exchange(true)) return;
-      received_.fetch_add(1, std::memory_order_relaxed);
-      schedule = Enqueue(msg, info);
+      if (delivered_any_.exchange(true)) {
+        // A newer sample is queued, and its publisher may not have posted the drain yet
+        // (it does so after this lock): post one from here, so that the joiner's own
+        // thread sees it. A second drain of an emptied queue does nothing.
+        schedule = !queue_.empty();
+      } else {
+        received_.fetch_add(1, std::memory_order_relaxed);
+        schedule = Enqueue(msg, info);
+      }
     }
     if (schedule) ScheduleDrain();
   }
@@ -205,9 +216,14 @@ class SubscriptionCore : public std::enable_shared_from_this<SubscriptionCore<T>
   void ScheduleDrain() { strand_->Post(std::weak_ptr<StrandRunnable>(this->shared_from_this())); }
   void RunOnStrand() override { Drain(); }
 
-  void Invoke(const std::shared_ptr<const T>& msg, const MessageInfo& info) {
+  // `marks_delivered`: an inline delivery counts as this subscription's first only once
+  // its call has entered the gate (a call refused by a closing gate delivered nothing, and
+  // must not make a late joiner skip its latched sample).
+  void Invoke(const std::shared_ptr<const T>& msg, const MessageInfo& info, bool marks_delivered = false) {
     CallGate::Scope scope(gate_);
     if (!scope) return;
+    if (marks_delivered && !delivered_any_.load(std::memory_order_relaxed))
+      delivered_any_.store(true, std::memory_order_relaxed);
     try {
       if (info_cb_)
         info_cb_(msg, info);
