@@ -135,6 +135,74 @@ TEST(PclBackend, FindsTheSameStonesAsNativeWithOutlinesWithinTolerance) {
               area_beyond_tol, worst_area * 100);
 }
 
+// Two stones that touch at a corner, their tops 2 or 3 cm apart (the course's s6 and s7 at
+// 0.10 and 0.08 m, s2 and s3 at 0.12 and 0.09 m): one plane's band of +-plane_distance_m
+// (1.5 cm) holds both tops, a level plane between them or one tilted across them within
+// plane_axis_angle_deg, and Euclidean clustering joins them through the side faces' voxels
+// into one region whose least-squares plane is 1 to 1.5 cm off each top. Each stone must
+// have a region of its own at its own height. (Native merges these pairs too, its weakness:
+// printed, not asserted.)
+TEST(PclBackend, TouchingStonesAtTwoHeightsAreTwoRegions) {
+  sim::DepthCameraModel model;
+  sim::DepthCamera camera(model);
+  MapperOptions o;
+  o.floor_policy = FloorPolicy::kForbidLowest;  // as the scenarios
+  TerrainMapper native(o);
+  PclTerrainMapper pcl(o);
+  TerrainMap a, b;
+  std::vector<float> depth;
+  int native_merged = 0, pairs = 0;
+  for (const double step : {0.02, 0.03}) {
+    for (const double dx : {0.26, 0.28}) {
+      for (int seed = 0; seed < 3; ++seed) {
+        const std::vector<sim::Box> boxes = {scenes::Floor(), scenes::Stone("high", 0.95, -0.12, 0.08 + step),
+                                             scenes::Stone("low", 0.95 + dx, 0.10, 0.08)};
+        camera.Reseed(500 + seed);
+        camera.Render(boxes, scenes::CameraPose(), &depth);
+        SCOPED_TRACE("step " + std::to_string(step) + " m, stones " + std::to_string(dx) + " m apart, noise seed " +
+                     std::to_string(seed));
+        pcl.Process(scenes::FrameOf(depth, camera.model()), scenes::CameraPose(), &b);
+        ASSERT_EQ(b.status, MapStatus::kOk) << b.empty_reason;
+        for (std::size_t s = 1; s < boxes.size(); ++s) {
+          const int r = scenes::RegionOfStone(boxes[s], b.geometry.regions);
+          ASSERT_GE(r, 0) << "stone " << boxes[s].name << " has no region of its own";
+          const Eigen::Vector3d c = boxes[s].pose.translation();
+          EXPECT_NEAR(b.geometry.regions[r].HeightAt(c.x(), c.y()), 2.0 * c.z(), 0.005) << "stone " << boxes[s].name;
+        }
+        native.Process(scenes::FrameOf(depth, camera.model()), scenes::CameraPose(), &a);
+        native_merged += scenes::RegionOfStone(boxes[1], a.geometry.regions) < 0;
+        ++pairs;
+      }
+    }
+  }
+  std::printf("touching stones at two heights: native merged %d of %d pairs\n", native_merged, pairs);
+}
+
+// Under forbid_lowest the floor is the lowest large plane; PCL's planes go on down to
+// min_plane_area_m2, so the floor's noise beyond plane_distance_m becomes planes of its own
+// 1.5 cm above or below it. Their pieces are floor too, not steppable. (Bench frames 0 and
+// 35 of 40 gave such a piece before; the 40 frames take about 20 s.)
+TEST(PclBackend, NoSteppablePieceAtTheFloorsHeightWhenTheFloorIsForbidden) {
+  sim::DepthCameraModel model;
+  const std::vector<scenes::BenchmarkFrame> frames = scenes::BenchmarkFrames(40, false, &model);
+  MapperOptions o;
+  o.floor_policy = FloorPolicy::kForbidLowest;
+  PclTerrainMapper pcl(o);
+  TerrainMap m;
+  int stones_found = 0;
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    SCOPED_TRACE("frame " + std::to_string(f));
+    pcl.Process(scenes::FrameOf(frames[f].depth, model), frames[f].base_T_optical, &m);
+    ASSERT_EQ(m.status, MapStatus::kOk) << m.empty_reason;
+    for (const terrain::PlanarRegion& r : m.geometry.regions)
+      EXPECT_GE(std::abs(r.centroid.z()), o.floor_tolerance_m)
+          << "a steppable region on the floor at (" << r.centroid.transpose() << "), " << r.area << " m^2";
+    for (std::size_t s = 1; s < frames[f].boxes.size(); ++s)
+      stones_found += scenes::RegionOfStone(frames[f].boxes[s], m.geometry.regions) >= 0;
+  }
+  EXPECT_GE(stones_found, 200);  // the stones themselves are still found (8 a frame, most in view)
+}
+
 TEST(PclBackend, NarrowBeamAtHalfACentimetreAgreesWithNative) {
   sim::DepthCameraModel model;
   const std::vector<scenes::BenchmarkFrame> frames = scenes::BenchmarkFrames(3, true, &model);

@@ -37,6 +37,21 @@ namespace {
 
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 
+// The levels inside one cluster (SplitAtSteps) are within this of level, deg: a plane
+// within plane_axis_angle_deg (3) rises 1.8 cm over the 0.34 m between the centres of two
+// stones that touch at a corner, and with half plane_distance_m holds both tops 2 cm apart.
+// A surface tilted more is cut into level strips, which MergeTouching joins again (their
+// own least-squares planes agree).
+constexpr double kLevelAxisAngleDeg = 1.0;
+
+// True when the cluster with moments `m` lies within floor_tolerance_m of the floor plane
+// at its own centroid (kForbidLowest: the floor is the lowest large plane).
+bool IsFloorPiece(const Eigen::Vector4d& floor, const PlaneMoments& m, const MapperOptions& o) {
+  const double x = m.sx / m.n, y = m.sy / m.n, z = m.sz / m.n;
+  const double floor_z = -(floor[0] * x + floor[1] * y + floor[3]) / floor[2];
+  return std::abs(z - floor_z) < o.floor_tolerance_m;
+}
+
 }  // namespace
 
 std::string PclStageOptions::Validate() const {
@@ -59,6 +74,9 @@ struct PclTerrainMapper::Impl {
   pcl::SACSegmentation<pcl::PointXYZ> segmentation;
   pcl::EuclideanClusterExtraction<pcl::PointXYZ> clustering;
   pcl::search::KdTree<pcl::PointXYZ>::Ptr tree{new pcl::search::KdTree<pcl::PointXYZ>};
+  pcl::SACSegmentation<pcl::PointXYZ> level_segmentation;  // the levels inside one cluster
+  std::vector<pcl::PointIndices> pieces;
+  std::vector<pcl::Indices> levels_of_cluster;
 
   std::vector<PlaneSegment> planes;
   std::vector<pcl::PointIndices::Ptr> plane_inliers;  // indices into *down, per plane
@@ -72,6 +90,7 @@ struct PclTerrainMapper::Impl {
   bool tree_current = false;
   std::uint32_t frame_seq = 0;
   bool skipped_floor = false;  // the last frame's floor plane was not clustered
+  int floor_pieces = 0;        // the last frame's clusters at the floor's height on other planes
   cv::Mat mask, closed, kernel;
   int kernel_size = -1;
 
@@ -155,6 +174,91 @@ struct PclTerrainMapper::Impl {
     voxels.points.size = n;
   }
 
+  // Stage 5a: one cluster holding surfaces at two heights becomes one piece per height.
+  // A plane's band of +-plane_distance_m holds two touching stones whose tops are 1.5 to
+  // 3 cm apart (a level plane between them, or one tilted across them within
+  // plane_axis_angle_deg), and the side faces' voxels join them into one Euclidean
+  // cluster, whose least-squares plane is then 1 to 1.5 cm off both tops. Inside the
+  // cluster, pcl::SACSegmentation with half plane_distance_m finds its levels one after
+  // another (voxel centroids on one top scatter 3 to 5 mm, so one top is one level); levels
+  // nearer than plane_distance_m to a kept one at the cluster's centroid are its noise, not
+  // a step (MergeTouching would join such pieces again). With two or more levels each voxel
+  // goes to the nearest, and each level's voxels are clustered again (a level's voxels on
+  // the other stone's side face are a piece of their own, dropped as small or narrow).
+  void SplitAtSteps(const pcl::Indices& cluster, std::vector<pcl::PointIndices>* out) {
+    const MapperOptions& o = options;
+    const double res = o.voxel_size_m;
+    const std::size_t min_inliers =
+        static_cast<std::size_t>(std::max(3.0, std::ceil(o.min_plane_area_m2 / (res * res))));
+    auto keep_whole = [&] {
+      out->emplace_back();
+      out->back().indices = cluster;
+    };
+    if (cluster.size() < 2 * min_inliers) return keep_whole();
+    double cx = 0, cy = 0;
+    for (pcl::index_t i : cluster) {
+      cx += voxels.points.x[i];
+      cy += voxels.points.y[i];
+    }
+    cx /= static_cast<double>(cluster.size());
+    cy /= static_cast<double>(cluster.size());
+    level_segmentation.setOptimizeCoefficients(true);
+    level_segmentation.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
+    level_segmentation.setMethodType(pcl::SAC_RANSAC);
+    level_segmentation.setAxis(Eigen::Vector3f::UnitZ());
+    level_segmentation.setEpsAngle(std::min(o.plane_axis_angle_deg, kLevelAxisAngleDeg) * M_PI / 180.0);
+    level_segmentation.setDistanceThreshold(0.5 * o.plane_distance_m);
+    level_segmentation.setMaxIterations(stages.ransac_iterations);
+    level_segmentation.setInputCloud(down);
+    std::vector<Eigen::Vector4d> levels;
+    pcl::IndicesPtr rest(new pcl::Indices(cluster));
+    constexpr std::size_t kMaxLevels = 4;
+    while (levels.size() < kMaxLevels && rest->size() >= min_inliers) {
+      pcl::PointIndices inl;
+      pcl::ModelCoefficients coeffs;
+      level_segmentation.setIndices(rest);
+      level_segmentation.segment(inl, coeffs);
+      if (inl.indices.size() < min_inliers || coeffs.values.size() != 4) break;
+      Eigen::Vector4d pl(coeffs.values[0], coeffs.values[1], coeffs.values[2], coeffs.values[3]);
+      const double norm = pl.head<3>().norm();
+      if (!(norm > 0)) break;
+      pl /= pl[2] < 0 ? -norm : norm;
+      const double h = -(pl[0] * cx + pl[1] * cy + pl[3]) / pl[2];
+      bool distinct = true;
+      for (const Eigen::Vector4d& l : levels)
+        distinct = distinct && std::abs(h + (l[0] * cx + l[1] * cy + l[3]) / l[2]) > o.plane_distance_m;
+      if (distinct) levels.push_back(pl);
+      std::sort(inl.indices.begin(), inl.indices.end());
+      pcl::IndicesPtr next(new pcl::Indices);
+      for (pcl::index_t i : *rest)
+        if (!std::binary_search(inl.indices.begin(), inl.indices.end(), i)) next->push_back(i);
+      rest = next;
+    }
+    if (levels.size() < 2) return keep_whole();
+    levels_of_cluster.assign(levels.size(), pcl::Indices{});
+    for (pcl::index_t i : cluster) {
+      const double x = voxels.points.x[i], y = voxels.points.y[i], z = voxels.points.z[i];
+      std::size_t best = 0;
+      double best_d = std::numeric_limits<double>::infinity();
+      for (std::size_t l = 0; l < levels.size(); ++l) {
+        const double d = std::abs(levels[l][0] * x + levels[l][1] * y + levels[l][2] * z + levels[l][3]);
+        if (d < best_d) {
+          best_d = d;
+          best = l;
+        }
+      }
+      levels_of_cluster[best].push_back(i);
+    }
+    std::vector<pcl::PointIndices> sub;
+    for (const pcl::Indices& level : levels_of_cluster) {
+      if (level.empty()) continue;
+      pcl::IndicesPtr idx(new pcl::Indices(level));
+      clustering.setIndices(idx);
+      clustering.extract(sub);
+      for (pcl::PointIndices& piece : sub) out->push_back(std::move(piece));
+    }
+  }
+
   // Stage 5: each plane's clusters, each refitted and rasterised into a candidate.
   void ClusterPlanes(const SampleFootprint& footprint, RegionSplitStats* stats) {
     const MapperOptions& o = options;
@@ -181,13 +285,16 @@ struct PclTerrainMapper::Impl {
     // clustering costs about 3 us a voxel. Counted as one forbidden piece.
     const int floor = o.floor_policy == FloorPolicy::kForbidLowest ? LowestFloorPlane(planes, o) : -1;
     skipped_floor = floor >= 0;
+    floor_pieces = 0;
     for (std::size_t p = 0; p < planes.size(); ++p) {
       if (static_cast<int>(p) == floor) continue;
       clusters.clear();
       clustering.setIndices(plane_inliers[p]);
       clustering.extract(clusters);
-      stats->components += static_cast<int>(clusters.size());
-      for (const pcl::PointIndices& c : clusters) {
+      pieces.clear();
+      for (const pcl::PointIndices& c : clusters) SplitAtSteps(c.indices, &pieces);
+      stats->components += static_cast<int>(pieces.size());
+      for (const pcl::PointIndices& c : pieces) {
         PlaneMoments m;
         int x0 = g.width, y0 = g.height, x1 = -1, y1 = -1;
         for (pcl::index_t i : c.indices) {
@@ -201,6 +308,14 @@ struct PclTerrainMapper::Impl {
         Eigen::Vector4d pl;
         if (!m.Fit(&pl) || pl[2] < cos_tilt) {
           ++stats->too_tilted;
+          continue;
+        }
+        // A piece at the floor's height on another plane is floor too: PCL's planes go on
+        // down to min_plane_area_m2, so the floor's noise beyond plane_distance_m becomes
+        // layers of its own 1 to 2.5 cm above and below it, whose pieces are steppable
+        // "stones" on the forbidden floor.
+        if (floor >= 0 && IsFloorPiece(planes[floor].plane, m, o)) {
+          ++floor_pieces;
           continue;
         }
         // The cluster's cells: its voxels' own (and their footprints), gaps closed as native.
@@ -352,7 +467,7 @@ void PclTerrainMapper::Process(const DepthFrame& frame, const Eigen::Isometry3d&
   out->times.grid_build_us = MapperNowUs() - t;
   out->counts.rejected_small += gs.too_small;
   out->counts.rejected_narrow = gs.too_narrow;
-  out->counts.forbidden = gs.forbidden + (m.skipped_floor ? 1 : 0);
+  out->counts.forbidden = gs.forbidden + (m.skipped_floor ? 1 : 0) + m.floor_pieces;
   out->counts.traversable_points = m.traversable.size;
   if (geo.regions.empty())
     return finish_empty(MapStatus::kNoSteppableRegion, NoSteppableRegionReason(out->counts, split.components));

@@ -4,8 +4,12 @@
 //   DepthToPoints (as native) -> pcl::CropBox -> pcl::VoxelGrid
 //   -> pcl::SACSegmentation (SACMODEL_PERPENDICULAR_PLANE about the levelled z axis, RANSAC),
 //      planes one after another, each plane's inliers removed before the next is sought
-//   -> pcl::EuclideanClusterExtraction per plane (one cluster per stone), each cluster
-//      refitted by least squares and dropped when tilted beyond max_region_tilt_deg
+//   -> pcl::EuclideanClusterExtraction per plane (one cluster per stone); a cluster with
+//      tops at two heights (touching stones 1.5 cm or more apart in height, which share a
+//      plane's band) is split at the step by pcl::SACSegmentation at half the distance,
+//      within 1 deg of level; each piece refitted by least squares and dropped when tilted
+//      beyond max_region_tilt_deg; under forbid_lowest a piece at the floor's height on
+//      another plane is floor too
 //   -> the same TerrainGrid, PlanarRegions and OcTree bytes as native (TerrainGridBuilder,
 //      OctreeBuilder), so both fill the same TerrainMap.
 // The crop and downsample stages can be replaced by any pcl::Filter<pcl::PointXYZ>
