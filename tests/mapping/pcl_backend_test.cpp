@@ -201,6 +201,7 @@ TEST(PclBackend, NoSteppablePieceAtTheFloorsHeightWhenTheFloorIsForbidden) {
       stones_found += scenes::RegionOfStone(frames[f].boxes[s], m.geometry.regions) >= 0;
   }
   EXPECT_GE(stones_found, 200);  // the stones themselves are still found (8 a frame, most in view)
+  std::printf("forbid_lowest, 40 frames: %d stones found, no region at the floor's height\n", stones_found);
 }
 
 TEST(PclBackend, NarrowBeamAtHalfACentimetreAgreesWithNative) {
