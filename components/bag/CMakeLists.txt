@@ -42,10 +42,21 @@ add_library(footfall_bag SHARED
   src/bag_player.cpp
   src/bag_recorder.cpp
   src/bag_recover.cpp
+  src/graph_tap.cpp
+  src/lockstep_player.cpp
+  src/lockstep_recorder.cpp
   src/raw_dds.cpp
+  src/replay_compare.cpp
   src/ros2_conventions.cpp)
 target_include_directories(footfall_bag PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(footfall_bag PUBLIC footfall_mcap footfall_runtime PRIVATE fmt::fmt)
 
 add_executable(footfall-bag tools/footfall_bag.cpp)
 target_link_libraries(footfall-bag PRIVATE footfall_bag CLI11::CLI11 fmt::fmt)
+# `footfall bag play --lockstep` builds a graph in its own process: the component
+# libraries it loads are built with it (a build-tree run finds them beside the others).
+foreach(lib footfall_mapping_components footfall_planning_components footfall_control_components footfall_sim_components)
+  if(TARGET ${lib})
+    add_dependencies(footfall-bag ${lib})
+  endif()
+endforeach()

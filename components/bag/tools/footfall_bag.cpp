@@ -13,6 +13,8 @@
 #include "footfall/bag/bag_player.hpp"
 #include "footfall/bag/bag_recorder.hpp"
 #include "footfall/bag/bag_recover.hpp"
+#include "footfall/bag/lockstep_player.hpp"
+#include "footfall/runtime/install_layout.hpp"
 
 namespace fb = footfall::bag;
 
@@ -96,6 +98,39 @@ int Play(const DomainFlags& d, const std::string& file, double rate, const std::
   return r.failed_writes ? 1 : 0;
 }
 
+// `play --lockstep`: the graph in this process, fed and clocked by the bag (lockstep_player.hpp).
+int PlayLockstep(const std::string& file, const std::string& graph, const std::vector<std::string>& args,
+                 const std::vector<std::string>& topics, const std::string& out, bool expect_identical) {
+  fb::LockstepPlayOptions o;
+  o.graph_path = graph;
+  o.topics = topics;
+  o.output_path = out;
+  for (const auto& a : args) {
+    const auto sep = a.find(":=");
+    if (sep == std::string::npos || sep == 0) throw std::invalid_argument("--arg '" + a + "' must be NAME:=VALUE");
+    o.args[a.substr(0, sep)] = a.substr(sep + 2);
+  }
+  const auto r = fb::PlayBagLockstep(file, o, &g_stop);
+  for (const auto& w : r.warnings) fmt::print(stderr, "footfall bag play: warning: {}\n", w);
+  std::string inputs;
+  for (const auto& t : r.inputs) inputs += (inputs.empty() ? "" : " ") + t;
+  fmt::print("footfall bag play --lockstep: {} into {}: {} messages on {} ({} control periods, {:.3f} s simulated in {:.3f} s{})\n",
+             file, graph, r.delivered, inputs, r.clock_steps, r.sim_s, r.wall_s,
+             r.clock_resets ? fmt::format(", the clock restarted {} times", r.clock_resets) : "");
+  if (!r.exact) {
+    fmt::print("  not a lock-step recording: played in file order, outputs not compared\n");
+    return 0;
+  }
+  fmt::print("outputs (compared byte for byte but for TerrainMap.processing_time_us and FootstepPlan.planning_time_us):\n{}",
+             fb::FormatLockstepResult(r));
+  if (!out.empty()) fmt::print("recorded the outputs into {}\n", out);
+  if (!expect_identical) return 0;
+  bool same = true;
+  for (const auto& o : r.outputs) same = same && o.recorded == o.replayed && o.identical == o.recorded;
+  if (!same) fmt::print(stderr, "footfall bag play: the replay differs from the recording\n");
+  return same ? 0 : 1;
+}
+
 int Recover(const std::string& in, const std::string& out, const std::string& compression) {
   fb::McapWriterOptions o;
   o.compression = fb::ParseCompression(compression);
@@ -148,6 +183,18 @@ int main(int argc, char** argv) {
   play->add_option("--topics", topics, "play only these topics");
   play->add_option("--wait-for-readers", wait, "seconds to wait for each topic's readers before playing")
       ->check(CLI::NonNegativeNumber);
+  bool lockstep = false, expect_identical = false;
+  std::string graph = footfall::runtime::DataDir() + "/launch_configs/replay.yaml";
+  std::vector<std::string> graph_args;
+  play->add_flag("--lockstep", lockstep,
+                 "feed the graph of --graph in this process, in lock step, clocked by the bag's /clock; compare its "
+                 "outputs with the recorded ones (docs/watching.md)");
+  play->add_option("--graph", graph, "--lockstep: launch config with the components to feed (default: replay.yaml)")
+      ->check(CLI::ExistingFile);
+  play->add_option("--arg", graph_args, "--lockstep: a launch argument of --graph, NAME:=VALUE (repeatable)");
+  play->add_option("-o,--output", out, "--lockstep: record what the graph publishes into this MCAP file");
+  play->add_flag("--expect-identical", expect_identical,
+                 "--lockstep: exit 1 unless every recorded output was replayed, identical");
 
   std::string in;
   auto* recover = app.add_subcommand("recover", "rewrite a cut or summary-less bag as a complete one");
@@ -159,7 +206,12 @@ int main(int argc, char** argv) {
   try {
     if (*record) return Record(domain, topics, exclude, out, compression, chunk_kib, duration, max_messages);
     if (*info) return Info(file);
-    if (*play) return Play(domain, file, rate, topics, wait);
+    if (*play && lockstep) return PlayLockstep(file, graph, graph_args, topics, out, expect_identical);
+    if (*play) {
+      if (!out.empty() || expect_identical || !graph_args.empty())
+        throw std::invalid_argument("-o, --arg and --expect-identical go with --lockstep");
+      return Play(domain, file, rate, topics, wait);
+    }
     if (*recover) return Recover(in, out, compression);
   } catch (const fb::mcap::McapError& e) {
     fmt::print(stderr, "footfall bag: {} (record: {}, offset {})\n", e.what(), e.record(), e.offset());

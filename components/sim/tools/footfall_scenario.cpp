@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "footfall/bag/bag_recorder.hpp"
+#include "footfall/bag/lockstep_recorder.hpp"
 #include "footfall/sim/course_families.hpp"
 #include "footfall/runtime/install_layout.hpp"
 #include "footfall/runtime/log_output.hpp"
@@ -138,7 +139,9 @@ int main(int argc, char** argv) {
   app.add_flag("--dds", o.dds, "keep DDS on, to watch the run with `footfall topic`");
   app.add_option("--domain", o.domain_id, "DDS domain with --dds")->check(CLI::Range(0, 232));
   std::string record_path;
-  app.add_option("--record", record_path, "record every DDS topic of the runs into this MCAP file (implies --dds)");
+  app.add_option("--record", record_path,
+                 "record every topic of the runs into this MCAP file: in lock step from inside the process, exactly (for "
+                 "`footfall bag play --lockstep`); free-running over DDS (implies --dds)");
   bool video = false;
   app.add_flag("--video", video,
                "render each trial into trial_<seed>.mp4 in the --report folder (or here): MuJoCo's renderer, offscreen, "
@@ -187,12 +190,20 @@ int main(int argc, char** argv) {
   std::vector<Course> courses;
   std::map<std::string, int> outcomes;
   std::unique_ptr<footfall::bag::BagRecorder> recorder;
+  std::unique_ptr<footfall::bag::LockstepRecorder> lockstep_recorder;
   try {
-    if (!record_path.empty()) {
+    if (!record_path.empty() && (o.realtime || o.two_host)) {
       o.dds = true;
       footfall::bag::BagRecorderOptions ro;
       ro.dds.domain_id = o.domain_id;
       recorder = std::make_unique<footfall::bag::BagRecorder>(record_path, ro);
+    } else if (!record_path.empty()) {
+      // Lock step: recorded from inside the process, in publication order, none lost, on
+      // simulated time, so `footfall bag play --lockstep` can replay it exactly.
+      lockstep_recorder = std::make_unique<footfall::bag::LockstepRecorder>(record_path);
+      o.attach = [&lockstep_recorder](footfall::runtime::Context& c) -> std::shared_ptr<void> {
+        return lockstep_recorder->Attach(&c);
+      };
     }
     const std::vector<std::string> files = ScenarioFiles(target);
     // Every file is checked before the first run, so a bad file costs no minutes.
@@ -263,6 +274,16 @@ int main(int argc, char** argv) {
     const auto s = recorder->Stop();
     fmt::print("recorded: {} messages on {} topics into {} ({} dropped){}\n", s.messages, s.topics.size(), record_path,
                s.dropped, s.failed ? "; STOPPED: " + s.error : "");
+  }
+  if (lockstep_recorder) {
+    try {
+      lockstep_recorder->Close();
+      fmt::print("recorded: {} messages on {} channels into {} (in process, lock step: publication order, simulated time)\n",
+                 lockstep_recorder->messages(), lockstep_recorder->channels(), record_path);
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "footfall scenario: --record: {}\n", e.what());
+      return 2;
+    }
   }
   const auto ok = std::count_if(runs.begin(), runs.end(), [](const auto& r) { return r.outcome == "success"; });
   if (folder) {

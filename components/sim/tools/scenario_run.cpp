@@ -325,6 +325,9 @@ ScenarioRunResult RunScenario(const ScenarioRunOptions& in_options) {
     else
       video->Hold(sim.data(), marks, caption, 1.0);  // the verdict, for a second
   };
+  if (options.attach && options.realtime)
+    throw fr::LaunchConfigError("an in-process recorder attaches in lock step only (drop --realtime/--two-host)");
+  const std::shared_ptr<void> attached = options.attach ? options.attach(graph.context()) : nullptr;
   if (options.on_setup) options.on_setup(r);
   const auto wall0 = std::chrono::steady_clock::now();
   const double start_x = robot->robot().truth().pelvis.translation().x();

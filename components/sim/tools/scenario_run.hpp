@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,10 @@
 #include "footfall/viz/trial_video.hpp"
 #include "scenario_graph_args.hpp"
 #include "footfall/sim/touchdown_recorder.hpp"
+
+namespace footfall::runtime {
+class Context;
+}
 
 namespace footfall::sim {
 
@@ -51,6 +56,10 @@ struct ScenarioRunOptions {
   /// Called once the graph is built, before it starts, with the result's setup fields
   /// (scenario, seed, mode, graph_args, vision_host_command) filled in.
   std::function<void(const ScenarioRunResult&)> on_setup;
+  /// Lock step only: called once the graph is built, before it starts, with its context;
+  /// what it returns lives until the run is over (destroyed before the graph). `footfall
+  /// scenario --record` attaches its in-process recorder (bag::LockstepRecorder) here.
+  std::function<std::shared_ptr<void>(runtime::Context&)> attach;
 };
 
 struct TimeSeries {
