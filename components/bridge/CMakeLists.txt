@@ -6,8 +6,9 @@ add_library(footfall_foxglove STATIC src/foxglove_protocol.cpp src/foxglove_serv
 target_include_directories(footfall_foxglove PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(footfall_foxglove PUBLIC Boost::headers Threads::Threads PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 
-add_library(footfall_bridge STATIC src/dds_bridge.cpp src/tf_message.cpp)
-target_link_libraries(footfall_bridge PUBLIC footfall_foxglove footfall_bag footfall_runtime PRIVATE footfall_msgs fmt::fmt)
+add_library(footfall_bridge STATIC src/dds_bridge.cpp src/scene_update.cpp src/tf_message.cpp)
+target_link_libraries(footfall_bridge PUBLIC footfall_foxglove footfall_bag footfall_runtime footfall_msgs
+                      PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 
 add_executable(footfall-bridge tools/footfall_bridge.cpp)
 target_link_libraries(footfall-bridge PRIVATE footfall_bridge CLI11::CLI11 fmt::fmt)

@@ -6,4 +6,7 @@ if(TARGET footfall_bridge)
   footfall_add_gtest(NAME test_foxglove_client SOURCES test_foxglove_client.cpp
                      LIBS footfall_bridge footfall_msgs nlohmann_json::nlohmann_json fmt::fmt TIMEOUT 300)
   target_include_directories(test_foxglove_client PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime/fixtures)
+  # The 3D scene (foxglove.SceneUpdate on /footfall/scene), alone and through the bridge (DDS domain 69).
+  footfall_add_gtest(NAME test_scene_update SOURCES test_scene_update.cpp
+                     LIBS footfall_bridge footfall_msgs nlohmann_json::nlohmann_json TIMEOUT 120)
 endif()

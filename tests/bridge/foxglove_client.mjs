@@ -3,7 +3,8 @@
 // bridge, waits for each TOPIC among the advertised channels, subscribes, and prints as
 // JSON the channels (with their schemas) and, per topic, the first message's bytes (hex)
 // and that message decoded as Foxglove decodes it (ros2idl schema parsed by
-// @foxglove/ros2idl-parser, the CDR read by @foxglove/rosmsg2-serialization). Exits 1
+// @foxglove/ros2idl-parser, the CDR read by @foxglove/rosmsg2-serialization; a channel
+// with encoding json, as /footfall/scene, is parsed as JSON text). Exits 1
 // after 60 s without a message on every topic.
 import wsProtocol from "@foxglove/ws-protocol";  // CommonJS: no named exports under ESM
 import { parseRos2idl } from "@foxglove/ros2idl-parser";
@@ -33,7 +34,9 @@ client.on("advertise", (list) => {
   for (const c of list) {
     channels.push(c);
     if (!topics.includes(c.topic)) continue;
-    readers.set(client.subscribe(c.id), [c.topic, new MessageReader(parseRos2idl(c.schema))]);
+    const reader = c.encoding === "json" ? { readMessage: (b) => JSON.parse(new TextDecoder().decode(b)) }
+                                         : new MessageReader(parseRos2idl(c.schema));
+    readers.set(client.subscribe(c.id), [c.topic, reader]);
   }
 });
 client.on("message", ({ subscriptionId, timestamp, data }) => {

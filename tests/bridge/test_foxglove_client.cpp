@@ -96,7 +96,7 @@ TEST(FoxgloveClient, ListsChannelsSubscribesAndDecodesAPlan) {
   });
   int code = 0;
   const std::string out = footfall::test::Shell("cd '" + npm + "' && node foxglove_client.mjs ws://127.0.0.1:" + std::to_string(bridge.port()) +
-                                    " /planning/footsteps /tf 2>&1",
+                                    " /planning/footsteps /tf /footfall/scene 2>&1",
                                 &code);
   done = true;
   publisher.join();
@@ -131,9 +131,9 @@ TEST(FoxgloveClient, ListsChannelsSubscribesAndDecodesAPlan) {
   EXPECT_EQ(d["header"]["frame_id"], "stance_foot");
   EXPECT_EQ(d["steps"].size(), plan.steps().size());
 
-  // /tf: world -> pelvis, left_foot, right_foot, camera_optical, at the world's stamp.
+  // /tf: world -> pelvis, left_foot, right_foot, camera_optical, vio_odom, at the world's stamp.
   const auto& tf = j["messages"]["/tf"]["decoded"]["transforms"];
-  ASSERT_EQ(tf.size(), 4u) << out;
+  ASSERT_EQ(tf.size(), 5u) << out;
   EXPECT_EQ(tf[0]["header"]["frame_id"], "world");
   EXPECT_EQ(tf[0]["header"]["stamp"]["sec"], 12);
   EXPECT_EQ(tf[0]["header"]["stamp"]["nsec"], 500);  // Foxglove reads builtin_interfaces/Time as {sec, nsec}
@@ -146,4 +146,19 @@ TEST(FoxgloveClient, ListsChannelsSubscribesAndDecodesAPlan) {
   EXPECT_EQ(tf[1]["transform"]["translation"]["y"], 0.1);
   EXPECT_EQ(tf[2]["child_frame_id"], "right_foot");
   EXPECT_EQ(tf[3]["child_frame_id"], "camera_optical");
+  EXPECT_EQ(tf[4]["child_frame_id"], "vio_odom");
+  EXPECT_EQ(tf[4]["transform"]["rotation"]["w"], 1.0);
+
+  // /footfall/scene: the plan as Foxglove's 3D panel gets it, JSON with its JSON Schema.
+  const auto scene = std::find_if(j["channels"].begin(), j["channels"].end(),
+                                  [](const auto& c) { return c["topic"] == "/footfall/scene"; });
+  ASSERT_NE(scene, j["channels"].end()) << out;
+  EXPECT_EQ((*scene)["encoding"], "json");
+  EXPECT_EQ((*scene)["schemaName"], "foxglove.SceneUpdate");
+  EXPECT_EQ((*scene)["schemaEncoding"], "jsonschema");
+  const auto& entities = j["messages"]["/footfall/scene"]["decoded"]["entities"];
+  ASSERT_EQ(entities.size(), 1u) << out;
+  EXPECT_EQ(entities[0]["id"], "plan");
+  EXPECT_EQ(entities[0]["frame_id"], plan.stance().side() == 1 ? "right_foot" : "left_foot");
+  EXPECT_EQ(entities[0]["cubes"].size(), plan.steps().size());
 }

@@ -14,6 +14,7 @@
 #include "footfall_msgs/types.hpp"
 #include "footfall/bag/ros2_conventions.hpp"
 #include "footfall/runtime/logger.hpp"
+#include "footfall/bag/typed_cdr.hpp"
 
 namespace footfall::bridge {
 
@@ -22,6 +23,9 @@ namespace bag = footfall::bag;
 namespace {
 
 constexpr const char* kWorldType = "footfall::msg::dds_::WorldState_";
+constexpr const char* kMapType = "footfall::msg::dds_::TerrainMap_";
+constexpr const char* kPlanType = "footfall::msg::dds_::FootstepPlan_";
+
 
 StampedTransform FromPose(const footfall::msg::WorldState& w, const std::string& child, const geometry_msgs::msg::Pose& p) {
   StampedTransform t;
@@ -37,14 +41,15 @@ StampedTransform FromPose(const footfall::msg::WorldState& w, const std::string&
 }  // namespace
 
 std::vector<std::uint8_t> WorldTfCdr(const std::uint8_t* data, std::size_t size) {
-  footfall::msg::dds_::WorldState_PubSubType type;
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(size));
-  std::memcpy(payload.data, data, size);
-  payload.length = static_cast<std::uint32_t>(size);
   footfall::msg::WorldState w;
-  if (!type.deserialize(&payload, &w)) return {};
+  if (!bag::FromCdr(data, size, &w)) return {};
+  // The maps are placed by the VIO's estimate, in its odometry frame; the simulated VIO
+  // starts at the world frame (its drift then separates the two, as on a robot).
+  geometry_msgs::msg::Pose identity;
+  identity.orientation().w(1.0);
   return TfMessageCdr({FromPose(w, "pelvis", w.pelvis()), FromPose(w, "left_foot", w.left_foot()),
-                       FromPose(w, "right_foot", w.right_foot()), FromPose(w, "camera_optical", w.camera())});
+                       FromPose(w, "right_foot", w.right_foot()), FromPose(w, "camera_optical", w.camera()),
+                       FromPose(w, "vio_odom", identity)});
 }
 
 DdsBridge::DdsBridge(const DdsBridgeOptions& options) : options_(options), schema_(runtime::IdlSchema::BuiltIn()) {
@@ -139,13 +144,21 @@ void DdsBridge::Bridge(const runtime::DiscoveredTopic& t) {
         tf = tf_channel_ = server_->AddChannel(tc);
       }
     }
+    // Maps and plans are also drawn, on /footfall/scene.
+    const int scene = t.type_name == kMapType ? 1 : t.type_name == kPlanType ? 2 : 0;
+    std::uint32_t scene_channel = 0;
+    if (scene != 0) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      scene_channel = SceneChannel();
+    }
     FoxgloveServer* server = server_.get();
     auto reader = participant_->CreateReader(
         t.ros_name, t.type_name, bag::RawTypeFactory(t.type_name), qos, [] { return std::make_shared<bag::RawSample>(); },
-        [server, channel, tf](std::shared_ptr<void> sample, const runtime::MessageInfo& info) {
+        [this, server, channel, tf, scene, scene_channel](std::shared_ptr<void> sample, const runtime::MessageInfo& info) {
           const auto& raw = *std::static_pointer_cast<bag::RawSample>(sample);
           const auto stamp = static_cast<std::uint64_t>(info.reception_timestamp_ns);
           server->Publish(channel, stamp, raw.data(), raw.size());
+          if (scene != 0) PublishScene(scene_channel, scene == 1, stamp, raw.data(), raw.size());
           if (tf == 0) return;
           const auto cdr = WorldTfCdr(raw.data(), raw.size());
           if (!cdr.empty()) server->Publish(tf, stamp, cdr.data(), cdr.size());
@@ -156,6 +169,37 @@ void DdsBridge::Bridge(const runtime::DiscoveredTopic& t) {
     std::lock_guard<std::mutex> lock(mutex_);
     skipped_.push_back(fmt::format("{}: {}", t.ros_name, e.what()));
   }
+}
+
+std::uint32_t DdsBridge::SceneChannel() {
+  if (scene_channel_ != 0) return scene_channel_;
+  ServerChannel c;
+  c.topic = kSceneTopic;
+  c.encoding = "json";
+  c.schema_name = kSceneSchemaName;
+  c.schema_encoding = "jsonschema";
+  c.schema = SceneUpdateJsonSchema();
+  scene_channel_ = server_->AddChannel(c);
+  return scene_channel_;
+}
+
+void DdsBridge::PublishScene(std::uint32_t channel, bool map, std::uint64_t stamp, const std::uint8_t* data, std::size_t size) {
+  std::string json;
+  {
+    std::lock_guard<std::mutex> lock(scene_mutex_);
+    if (map) {
+      footfall::msg::TerrainMap m;
+      if (!bag::FromCdr(data, size, &m)) return;
+      json = scene_.OnMap(m);
+    } else {
+      footfall::msg::FootstepPlan p;
+      if (!bag::FromCdr(data, size, &p)) return;
+      json = scene_.OnPlan(p);
+    }
+  }
+  // Not under mutex_: the destructor holds it while it removes the readers, which waits
+  // for this callback.
+  server_->Publish(channel, stamp, reinterpret_cast<const std::uint8_t*>(json.data()), json.size());
 }
 
 void DdsBridge::OnClientMessage(const ClientChannel& channel, const std::uint8_t* data, std::size_t size) {

@@ -5,7 +5,10 @@
 // publish only on the topics the options allow; their CDR bytes go out as they came.
 // When the graph has /sim/world (the simulator's truth) and no /tf, the bridge serves a
 // /tf made from it (tf2_msgs/msg/TFMessage: world -> pelvis, left_foot, right_foot,
-// camera_optical), so Foxglove's 3D panel can follow the robot.
+// camera_optical, and world -> vio_odom), so Foxglove's 3D panel can follow the robot.
+// When the graph has /terrain/map or /planning/footsteps, the bridge also serves
+// /footfall/scene: foxglove.SceneUpdate JSON with the planar regions' outlines and the
+// plan's and revision's soles (scene_update.hpp).
 #pragma once
 
 #include <map>
@@ -16,6 +19,7 @@
 #include <vector>
 
 #include "footfall/bridge/foxglove_server.hpp"
+#include "footfall/bridge/scene_update.hpp"
 #include "footfall/runtime/dds_inspector.hpp"
 #include "footfall/runtime/dds_participant.hpp"
 #include "footfall/runtime/idl_schema.hpp"
@@ -30,7 +34,8 @@ struct DdsBridgeOptions {
 };
 
 /// The TFMessage (tf_message.hpp) for one serialized WorldState: world -> pelvis,
-/// left_foot, right_foot, camera_optical at its stamp. Empty if the bytes do not decode.
+/// left_foot, right_foot, camera_optical, and vio_odom (the identity: the simulated VIO's
+/// odometry starts at the world frame), at its stamp. Empty if the bytes do not decode.
 std::vector<std::uint8_t> WorldTfCdr(const std::uint8_t* data, std::size_t size);
 
 class DdsBridge {
@@ -50,6 +55,10 @@ class DdsBridge {
   void DiscoverLoop();
   void Bridge(const runtime::DiscoveredTopic& t);
   void OnClientMessage(const ClientChannel& channel, const std::uint8_t* data, std::size_t size);
+  /// The /footfall/scene channel, advertised on first use. Under mutex_.
+  std::uint32_t SceneChannel();
+  /// A map's or plan's SceneUpdate to the scene channel (DDS listener threads).
+  void PublishScene(std::uint32_t channel, bool map, std::uint64_t stamp, const std::uint8_t* data, std::size_t size);
 
   DdsBridgeOptions options_;
   runtime::IdlSchema schema_;
@@ -62,6 +71,9 @@ class DdsBridge {
   std::vector<std::string> skipped_;
   std::map<std::string, std::unique_ptr<runtime::DdsWriter>> writers_;  // client publishing, by topic
   std::uint32_t tf_channel_ = 0;  // the /tf made from /sim/world; 0 until it exists
+  std::uint32_t scene_channel_ = 0;  // /footfall/scene; 0 until a map or plan topic exists
+  std::mutex scene_mutex_;           // the builder (maps and plans arrive on DDS threads)
+  SceneBuilder scene_;
 
   std::atomic<bool> stop_{false};
   std::thread discover_thread_;
