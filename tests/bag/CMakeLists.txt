@@ -15,6 +15,6 @@ footfall_add_gtest(NAME test_bag_external_reader SOURCES test_external_reader.cp
 target_include_directories(test_bag_external_reader PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime/fixtures)
 # The lock-step round trip: `footfall scenario --record` then `footfall bag play --lockstep`
 # into launch_configs/replay.yaml; same maps and plans (no DDS).
-footfall_add_gtest(NAME test_bag_lockstep_replay SOURCES test_lockstep_replay.cpp LIBS footfall_bag TIMEOUT 600)
+footfall_add_gtest(NAME test_bag_lockstep_replay SOURCES test_lockstep_replay.cpp LIBS footfall_bag nlohmann_json::nlohmann_json TIMEOUT 600)
 target_include_directories(test_bag_lockstep_replay PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime/fixtures)
 add_dependencies(test_bag_lockstep_replay footfall-bag footfall footfall-scenario)

@@ -10,13 +10,18 @@
 #include <string>
 #include <vector>
 
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
 #include "child_process.hpp"
+#include "footfall/bag/bag_info.hpp"
 #include "footfall/bag/lockstep_player.hpp"
 #include "footfall/bag/lockstep_recorder.hpp"
 #include "footfall/bag/mcap_reader.hpp"
 #include "footfall/bag/mcap_writer.hpp"
 #include "footfall/bag/replay_compare.hpp"
 #include "footfall/bag/typed_cdr.hpp"
+#include "npm_scratch.hpp"
 
 namespace fb = footfall::bag;
 namespace ft = footfall::test;
@@ -147,6 +152,41 @@ TEST(LockstepReplay, RecordedRunReplaysToTheSameMapsAndPlans) {
   EXPECT_GT(before["/planning/footsteps"].size(), 5u);
   EXPECT_GT(steps, 10u);
   EXPECT_GE(revisions, 1u);
+
+  // The recording names each channel's publisher, one channel per (topic, component).
+  const fb::BagInfo info = fb::ReadBagInfo(recorded);
+  std::size_t diagnostics_channels = 0;
+  for (const auto& c : info.channels) {
+    ASSERT_TRUE(c.publisher.has_value()) << c.topic;
+    diagnostics_channels += c.topic == "/diagnostics";
+  }
+  EXPECT_GE(diagnostics_channels, 4u) << "every component publishes /diagnostics";
+  EXPECT_EQ(info.start_ns, 0u) << "simulated time, from 0";
+  EXPECT_NE(fb::FormatBagInfo(info).find("Published by: terrain_mapper"), std::string::npos);
+
+  // An MCAP reader nobody here wrote takes the lock-step file (several channels per
+  // topic, simulated log times) with every CRC: @mcap/core, when npm can install it.
+  std::string why;
+  const std::string npm = ft::NpmScratchFolder(std::string(FOOTFALL_BINARY_DIR) + "/bag_npm",
+                                               {"@mcap/core@2", "@mcap/support@1", "@foxglove/crc", "@foxglove/ros2idl-parser",
+                                                "@foxglove/rosmsg2-serialization"},
+                                               &why);
+  if (npm.empty()) {
+    std::printf("note: @mcap/core not checked: %s\n", why.c_str());
+  } else {
+    std::filesystem::copy_file(std::string(FOOTFALL_SOURCE_DIR) + "/tests/bag/read_with_mcap_core.mjs", npm + "/read_with_mcap_core.mjs",
+                               std::filesystem::copy_options::overwrite_existing);
+    int code = 0;
+    const std::string out = ft::Shell("cd '" + npm + "' && node read_with_mcap_core.mjs '" + recorded + "' 2>&1", &code);
+    ASSERT_EQ(code, 0) << out.substr(0, 2000);
+    const auto j = nlohmann::json::parse(out)[recorded];
+    EXPECT_EQ(j["indexedMessages"], info.messages);
+    EXPECT_EQ(j["statisticsMessages"], info.messages);
+    EXPECT_EQ(j["channels"].size(), info.channels.size());
+    EXPECT_TRUE(j["streamDone"].get<bool>());
+    EXPECT_EQ(j["dataEndCrc"], j["dataCrc"]);
+    EXPECT_EQ(j["decoded"]["/terrain/map"]["header"]["frame_id"], "base_level");
+  }
 
   // 4. The comparison can fail: the same bag into a mapper that keeps the floor (the
   // recorded one forbade it) gives other maps, and the player says so.

@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <set>
 
+#include "footfall/bag/lockstep_recorder.hpp"
 #include "footfall/bag/mcap_reader.hpp"
 
 namespace footfall::bag {
@@ -60,6 +62,7 @@ BagInfo ReadBagInfo(const std::string& path) {
     }
     auto n = counts.find(id);
     ch.messages = n == counts.end() ? 0 : n->second;
+    if (auto pub = c.metadata.find(kPublisherMetadataKey); pub != c.metadata.end()) ch.publisher = pub->second;
     info.channels.push_back(std::move(ch));
   }
   return info;
@@ -90,11 +93,18 @@ std::string FormatBagInfo(const BagInfo& info) {
     width = std::max(width, c.topic.size());
     twidth = std::max(twidth, c.type.size());
   }
-  out += fmt::format("Topic information: {} topics\n", info.channels.size());
+  std::set<std::string> topics;
+  for (const auto& c : info.channels) topics.insert(c.topic);
+  // A lock-step recording has a channel per topic and publishing component.
+  if (topics.size() == info.channels.size())
+    out += fmt::format("Topic information: {} topics\n", info.channels.size());
+  else
+    out += fmt::format("Topic information: {} topics on {} channels\n", topics.size(), info.channels.size());
   for (const auto& c : info.channels)
-    out += fmt::format("  Topic: {:<{}} | Type: {:<{}} | Count: {:>8} | Serialization: {}{}\n", c.topic, width,
+    out += fmt::format("  Topic: {:<{}} | Type: {:<{}} | Count: {:>8} | Serialization: {}{}{}\n", c.topic, width,
                        c.type.empty() ? "(no schema)" : c.type, std::max<std::size_t>(twidth, 11), c.messages,
-                       c.message_encoding, c.schema_encoding.empty() ? "" : " (schema " + c.schema_encoding + ")");
+                       c.message_encoding, c.schema_encoding.empty() ? "" : " (schema " + c.schema_encoding + ")",
+                       !c.publisher ? "" : " | Published by: " + (c.publisher->empty() ? std::string("(lock-step driver)") : *c.publisher));
   if (!info.from_summary) {
     out += fmt::format("Summary:           none: {}\n", info.summary_problem);
     out += "                   the counts above come from reading the file's complete records;\n"

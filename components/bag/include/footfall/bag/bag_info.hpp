@@ -18,6 +18,9 @@ struct BagChannelInfo {
   std::string schema_encoding;
   std::string message_encoding;
   std::uint64_t messages = 0;
+  /// A lock-step recording's publishing component (channel metadata footfall_publisher;
+  /// "" for the lock-step driver); nullopt in a bag that does not say.
+  std::optional<std::string> publisher;
 };
 
 struct BagInfo {
