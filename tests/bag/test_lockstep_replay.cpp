@@ -201,6 +201,22 @@ TEST(LockstepReplay, RecordedRunReplaysToTheSameMapsAndPlans) {
   EXPECT_TRUE(map_differs) << fb::FormatLockstepResult(r);
 }
 
+TEST(LockstepReplay, AFullDiskStopsTheRecordingWithAReadableFileNotTheRun) {
+  const std::string dir = ft::TempDir("lockstep_full");
+  const std::string course = dir + "/short_moving_stone.yaml", bag = dir + "/cut.mcap";
+  ft::WriteFile(course, kCourse);
+  // A file size limit of 20000 blocks (about 10 MB in /bin/sh's 512-byte blocks): the
+  // recording (about 128 MB) is cut after a second or so of the trial.
+  ft::ChildProcess run({"/bin/sh", "-c", "ulimit -f 20000; exec '" + kFootfall + "' scenario '" + course + "' --record '" + bag + "'"},
+                       dir + "/scenario.log");
+  ASSERT_TRUE(run.Wait(240)) << run.Output();
+  EXPECT_EQ(run.exit_code(), 0) << "the trial itself is walked: " << run.Output();
+  EXPECT_NE(run.Output().find("STOPPED: cannot write"), std::string::npos) << run.Output();
+  const fb::BagInfo info = fb::ReadBagInfo(bag);  // no throw: the file ends on a record boundary
+  EXPECT_GT(info.messages, 100u);
+  EXPECT_LT(info.end_ns, 7'000'000'000u) << "cut early";
+}
+
 TEST(LockstepReplay, ABagRecordedOverDdsNeedsItsInputsNamed) {
   const std::string dir = ft::TempDir("lockstep_dds_bag");
   const std::string path = dir + "/dds.mcap";

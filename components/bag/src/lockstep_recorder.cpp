@@ -17,6 +17,15 @@ std::unique_ptr<GraphTap> LockstepRecorder::Attach(runtime::Context* context, st
 }
 
 void LockstepRecorder::Write(const TappedSample& s) {
+  if (!error_.empty()) return;
+  try {
+    WriteOne(s);
+  } catch (const BagWriteError& e) {
+    error_ = e.what();
+  }
+}
+
+void LockstepRecorder::WriteOne(const TappedSample& s) {
   // One channel per topic and publishing component (MCAP allows several per topic;
   // readers merge them), so a player knows each sample's publisher (/diagnostics has many).
   const std::string key = s.topic + '\n' + s.publisher;

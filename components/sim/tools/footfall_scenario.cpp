@@ -4,6 +4,7 @@
 // from the documented course families (sim/course_families.hpp). The `footfall` tool hands
 // `scenario` to this program.
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -198,6 +199,9 @@ int main(int argc, char** argv) {
       ro.dds.domain_id = o.domain_id;
       recorder = std::make_unique<footfall::bag::BagRecorder>(record_path, ro);
     } else if (!record_path.empty()) {
+      // A file size limit (ulimit -f) makes write() fail with EFBIG instead of killing us,
+      // so the recorder stops with a readable file and says why (as `footfall bag record`).
+      std::signal(SIGXFSZ, SIG_IGN);
       // Lock step: recorded from inside the process, in publication order, none lost, on
       // simulated time, so `footfall bag play --lockstep` can replay it exactly.
       lockstep_recorder = std::make_unique<footfall::bag::LockstepRecorder>(record_path);
@@ -276,14 +280,17 @@ int main(int argc, char** argv) {
                s.dropped, s.failed ? "; STOPPED: " + s.error : "");
   }
   if (lockstep_recorder) {
+    // As the DDS recorder: a recording that could not be finished is said, the runs count.
+    std::string stopped = lockstep_recorder->error();
     try {
       lockstep_recorder->Close();
-      fmt::print("recorded: {} messages on {} channels into {} (in process, lock step: publication order, simulated time)\n",
-                 lockstep_recorder->messages(), lockstep_recorder->channels(), record_path);
     } catch (const std::exception& e) {
-      fmt::print(stderr, "footfall scenario: --record: {}\n", e.what());
-      return 2;
+      if (stopped.empty()) stopped = e.what();
+      stopped += "; the file has no summary (`footfall bag recover` adds one)";
     }
+    fmt::print("recorded: {} messages on {} channels into {} (in process, lock step: publication order, simulated time){}\n",
+               lockstep_recorder->messages(), lockstep_recorder->channels(), record_path,
+               stopped.empty() ? "" : "; STOPPED: " + stopped);
   }
   const auto ok = std::count_if(runs.begin(), runs.end(), [](const auto& r) { return r.outcome == "success"; });
   if (folder) {

@@ -42,16 +42,22 @@ class LockstepRecorder {
   /// before it runs. One file may take several graphs in turn (one per trial).
   std::unique_ptr<GraphTap> Attach(runtime::Context* context, std::function<bool(const std::string&)> want = nullptr);
 
-  /// Writes one sample (what the tap's sink does). Throws BagWriteError.
+  /// Writes one sample (what the tap's sink does). When writing fails (a full disk), the
+  /// recorder keeps the file readable up to there (McapWriter), takes no more samples and
+  /// says why in error(): the run it records goes on.
   void Write(const TappedSample& s);
 
   /// Finishes the file (summary, footer). Throws BagWriteError.
   void Close();
+  /// Why recording stopped early; "" while it has not.
+  const std::string& error() const { return error_; }
   std::uint64_t messages() const { return messages_; }
   std::size_t channels() const { return channels_.size(); }  ///< (topic, publisher) pairs
   const std::string& path() const { return writer_.path(); }
 
  private:
+  void WriteOne(const TappedSample& s);
+
   McapWriter writer_;
   runtime::IdlSchema schema_;
   struct ChannelState {
@@ -60,6 +66,7 @@ class LockstepRecorder {
   };
   std::map<std::string, ChannelState> channels_;
   std::uint64_t messages_ = 0;
+  std::string error_;
 };
 
 }  // namespace footfall::bag
