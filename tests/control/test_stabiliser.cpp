@@ -93,33 +93,6 @@ TEST(Stabiliser, ForceDistributionLengthensTheUnderloadedLeg) {
   EXPECT_GT(out.leg_dz[1], 0.0);
 }
 
-// Standing still (no steps) the leg-length loop runs at its own, lower gain: at the walking
-// gain it rocked the robot from foot to foot on two stones (docs/control.md, "Standing").
-TEST(Stabiliser, StandingUsesTheStandingForceAdmittance) {
-  StabiliserOptions o;
-  o.force_admittance = 0.0005;
-  o.standing_force_admittance = 0.00025;
-  StabiliserInput in = DoubleSupportAtRest();
-  in.zmp_ref = Eigen::Vector2d(0, 0.05);
-  Stabiliser walking(o), standing(o);
-  StabiliserOutput w, st;
-  for (int k = 0; k < 5; ++k) {
-    in.standing = false;
-    w = walking.Update(in, 0.002);
-    in.standing = true;
-    st = standing.Update(in, 0.002);
-  }
-  ASSERT_LT(w.leg_dz[0], 0.0);
-  // A few ticks from rest the offset grows with the gain (the recovery term is second order).
-  EXPECT_NEAR(st.leg_dz[0] / w.leg_dz[0], 0.5, 0.02);
-  o.standing_force_admittance = 0.0;
-  Stabiliser off(o);
-  in.standing = true;
-  for (int k = 0; k < 100; ++k) st = off.Update(in, 0.002);
-  EXPECT_EQ(st.leg_dz[0], 0.0);
-  EXPECT_EQ(st.leg_dz[1], 0.0);
-}
-
 TEST(Stabiliser, AnkleComplianceFollowsTheTorqueError) {
   Stabiliser s;  // ankle_admittance 0.01 rad/(N m s) by default
   StabiliserInput in = DoubleSupportAtRest();

@@ -135,8 +135,7 @@ StabiliserOutput Stabiliser::Update(const StabiliserInput& in, double dt) {
     out.force_ref[1] = (1.0 - alpha) * mg;
     const double df_ref = out.force_ref[0] - out.force_ref[1];
     const double df = in.wrench[0].force.z() - in.wrench[1].force.z();
-    const double k_z = in.standing ? o.standing_force_admittance : o.force_admittance;
-    dz_ += dt * (k_z * (df_ref - df) - dz_ / o.force_recovery_s);
+    dz_ += dt * (o.force_admittance * (df_ref - df) - dz_ / o.force_recovery_s);
   } else {
     out.force_ref[in.support[0] ? 0 : 1] = mg;
     dz_ -= dt * dz_ / o.force_recovery_s;

@@ -233,7 +233,6 @@ JointTargets WalkingController::Tick(const SensorInput& in, double t) {
   si.zmp = est.zmp_valid ? est.zmp : si.zmp_ref;
   si.support[0] = support[0];
   si.support[1] = support[1];
-  si.standing = phase == GaitPhase::kStanding;
   si.feet[0] = planned[0];
   si.feet[1] = planned[1];
   si.wrench[0] = in.wrench[0];

@@ -40,12 +40,6 @@ struct StabiliserOptions {
   /// Foot force distribution by leg-length control (Kajita 2010 Eq. 27):
   /// dz'/dt = K_z ((f_L* - f_R*) - (f_L - f_R)) - dz / T_z. K_z [0, 0.002] m/(N s).
   double force_admittance = 0.0005;
-  /// K_z while standing (no steps in the buffer: before the walk and after a stop). Half
-  /// the walking gain: at the walking gain the leg-length loop rocked the robot from foot
-  /// to foot once it stood with its feet on two stones (lock step, stepping stones, a stop
-  /// at 1.55 m: the measured ZMP swung across the whole stance in y and the robot tipped
-  /// over about 2 s after standing). Walking keeps force_admittance.
-  double standing_force_admittance = 0.00025;
   double force_recovery_s = 0.2;      ///< T_z, s. [0.02, 10]
   double max_leg_offset_m = 0.03;     ///< |dz| limit, m. [0, 0.1]
   double foot_length = 0.22;          ///< support polygon for clamping p_c, m
@@ -68,8 +62,6 @@ void VisitGains(StabiliserOptions* o, F&& f) {
   f("ankle_recovery_s", o->ankle_recovery_s, 0.05, 10.0, "ankle recovery time T_a, s");
   f("max_ankle_offset_rad", o->max_ankle_offset_rad, 0.0, 0.3, "ankle compliance limit, rad");
   f("force_admittance", o->force_admittance, 0.0, 0.002, "leg-length force control K_z, m/(N s)");
-  f("standing_force_admittance", o->standing_force_admittance, 0.0, 0.002,
-    "leg-length force control K_z while standing (no steps), m/(N s)");
   f("force_recovery_s", o->force_recovery_s, 0.02, 10.0, "leg-length recovery time T_z, s");
   f("max_leg_offset_m", o->max_leg_offset_m, 0.0, 0.1, "leg-length offset limit, m");
 }
@@ -83,7 +75,6 @@ struct StabiliserInput {
   Eigen::Vector3d com_vel = Eigen::Vector3d::Zero();      ///< estimated, low-passed, m/s
   Eigen::Vector2d zmp = Eigen::Vector2d::Zero();          ///< measured from F/T, m
   bool support[2] = {true, true};   ///< planned support feet (left, right)
-  bool standing = false;            ///< no steps planned: standing still (standing gains)
   FootPose feet[2];                 ///< planned support soles
   Wrench wrench[2];                 ///< ground on foot, at the ankle, foot axes
   double ankle_height = 0.05;       ///< sole below the F/T site, m
