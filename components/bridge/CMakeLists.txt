@@ -8,7 +8,16 @@ target_link_libraries(footfall_foxglove PUBLIC Boost::headers Threads::Threads P
 
 add_library(footfall_bridge STATIC src/dds_bridge.cpp src/scene_update.cpp src/tf_message.cpp)
 target_link_libraries(footfall_bridge PUBLIC footfall_foxglove footfall_bag footfall_runtime footfall_msgs
-                      PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+                      PRIVATE fmt::fmt nlohmann_json::nlohmann_json Eigen3::Eigen)
+# The robot's links in the scene come from the controller's forward kinematics (LegIk in
+# footfall_control, Eigen only); a build without the controller draws no robot.
+if(TARGET footfall_control)
+  target_sources(footfall_bridge PRIVATE src/robot_scene.cpp)
+  target_link_libraries(footfall_bridge PUBLIC footfall_control)  # robot_scene.hpp includes leg_ik.hpp
+  target_compile_definitions(footfall_bridge PRIVATE FOOTFALL_BRIDGE_DRAWS_ROBOT=1)
+else()
+  message(STATUS "footfall bridge: no footfall_control (FOOTFALL_WITH_CONTROL=OFF), /footfall/scene draws no robot")
+endif()
 
 add_executable(footfall-bridge tools/footfall_bridge.cpp)
 target_link_libraries(footfall-bridge PRIVATE footfall_bridge CLI11::CLI11 fmt::fmt)

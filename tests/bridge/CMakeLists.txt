@@ -9,4 +9,9 @@ if(TARGET footfall_bridge)
   # The 3D scene (foxglove.SceneUpdate on /footfall/scene), alone and through the bridge (DDS domain 69).
   footfall_add_gtest(NAME test_scene_update SOURCES test_scene_update.cpp
                      LIBS footfall_bridge footfall_msgs nlohmann_json::nlohmann_json TIMEOUT 120)
+  # The robot's links in that scene, from RobotState and the controller's FK (DDS domain 70).
+  if(TARGET footfall_control)
+    footfall_add_gtest(NAME test_robot_scene SOURCES test_robot_scene.cpp
+                       LIBS footfall_bridge footfall_control footfall_msgs nlohmann_json::nlohmann_json TIMEOUT 120)
+  endif()
 endif()

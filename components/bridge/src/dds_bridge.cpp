@@ -15,6 +15,9 @@
 #include "footfall/bag/ros2_conventions.hpp"
 #include "footfall/runtime/logger.hpp"
 #include "footfall/bag/typed_cdr.hpp"
+#ifdef FOOTFALL_BRIDGE_DRAWS_ROBOT
+#include "footfall/bridge/robot_scene.hpp"
+#endif
 
 namespace footfall::bridge {
 
@@ -25,6 +28,9 @@ namespace {
 constexpr const char* kWorldType = "footfall::msg::dds_::WorldState_";
 constexpr const char* kMapType = "footfall::msg::dds_::TerrainMap_";
 constexpr const char* kPlanType = "footfall::msg::dds_::FootstepPlan_";
+#ifdef FOOTFALL_BRIDGE_DRAWS_ROBOT
+constexpr const char* kRobotStateType = "footfall::msg::dds_::RobotState_";
+#endif
 
 
 StampedTransform FromPose(const footfall::msg::WorldState& w, const std::string& child, const geometry_msgs::msg::Pose& p) {
@@ -61,6 +67,9 @@ DdsBridge::DdsBridge(const DdsBridgeOptions& options) : options_(options), schem
   dds.participant_name = "footfall_bridge";
   participant_ = std::make_unique<runtime::DdsParticipant>(dds);
   inspector_ = std::make_unique<runtime::DdsInspector>(options_.dds);
+#ifdef FOOTFALL_BRIDGE_DRAWS_ROBOT
+  robot_scene_ = std::make_shared<RobotSceneBuilder>();
+#endif
   discover_thread_ = std::thread([this] { DiscoverLoop(); });
 }
 
@@ -83,6 +92,15 @@ std::vector<std::string> DdsBridge::topics() const {
 std::vector<std::string> DdsBridge::skipped() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return skipped_;
+}
+
+std::uint64_t DdsBridge::robot_states_refused() const {
+#ifdef FOOTFALL_BRIDGE_DRAWS_ROBOT
+  std::lock_guard<std::mutex> lock(scene_mutex_);
+  return robot_scene_->stats().refused;
+#else
+  return 0;
+#endif
 }
 
 void DdsBridge::DiscoverLoop() {
@@ -144,10 +162,14 @@ void DdsBridge::Bridge(const runtime::DiscoveredTopic& t) {
         tf = tf_channel_ = server_->AddChannel(tc);
       }
     }
-    // Maps and plans are also drawn, on /footfall/scene.
-    const int scene = t.type_name == kMapType ? 1 : t.type_name == kPlanType ? 2 : 0;
+    // Maps, plans and (with the controller's kinematics) the robot are also drawn, on
+    // /footfall/scene. Only /robot/state draws the robot: one entity, one source.
+    SceneInput scene = t.type_name == kMapType ? SceneInput::kMap : t.type_name == kPlanType ? SceneInput::kPlan : SceneInput::kNone;
+#ifdef FOOTFALL_BRIDGE_DRAWS_ROBOT
+    if (t.type_name == kRobotStateType && t.ros_name == kRobotStateTopic) scene = SceneInput::kRobot;
+#endif
     std::uint32_t scene_channel = 0;
-    if (scene != 0) {
+    if (scene != SceneInput::kNone) {
       std::lock_guard<std::mutex> lock(mutex_);
       scene_channel = SceneChannel();
     }
@@ -158,7 +180,7 @@ void DdsBridge::Bridge(const runtime::DiscoveredTopic& t) {
           const auto& raw = *std::static_pointer_cast<bag::RawSample>(sample);
           const auto stamp = static_cast<std::uint64_t>(info.reception_timestamp_ns);
           server->Publish(channel, stamp, raw.data(), raw.size());
-          if (scene != 0) PublishScene(scene_channel, scene == 1, stamp, raw.data(), raw.size());
+          if (scene != SceneInput::kNone) PublishScene(scene_channel, scene, stamp, raw.data(), raw.size());
           if (tf == 0) return;
           const auto cdr = WorldTfCdr(raw.data(), raw.size());
           if (!cdr.empty()) server->Publish(tf, stamp, cdr.data(), cdr.size());
@@ -183,20 +205,32 @@ std::uint32_t DdsBridge::SceneChannel() {
   return scene_channel_;
 }
 
-void DdsBridge::PublishScene(std::uint32_t channel, bool map, std::uint64_t stamp, const std::uint8_t* data, std::size_t size) {
+void DdsBridge::PublishScene(std::uint32_t channel, SceneInput input, std::uint64_t stamp, const std::uint8_t* data,
+                             std::size_t size) {
   std::string json;
   {
     std::lock_guard<std::mutex> lock(scene_mutex_);
-    if (map) {
+    if (input == SceneInput::kMap) {
       footfall::msg::TerrainMap m;
       if (!bag::FromCdr(data, size, &m)) return;
       json = scene_.OnMap(m);
-    } else {
+    } else if (input == SceneInput::kPlan) {
       footfall::msg::FootstepPlan p;
       if (!bag::FromCdr(data, size, &p)) return;
       json = scene_.OnPlan(p);
+    } else {
+#ifdef FOOTFALL_BRIDGE_DRAWS_ROBOT
+      footfall::msg::RobotState s;
+      if (!bag::FromCdr(data, size, &s)) return;
+      const std::uint64_t refused = robot_scene_->stats().refused;
+      json = robot_scene_->OnRobotState(s);
+      const auto& st = robot_scene_->stats();
+      if (st.refused != refused && (st.refused == 1 || st.refused % 1000 == 0))
+        runtime::GetLogger("bridge")->warn("RobotState not drawn: {} ({} so far)", st.last_refusal, st.refused);
+#endif
     }
   }
+  if (json.empty()) return;  // refused or throttled
   // Not under mutex_: the destructor holds it while it removes the readers, which waits
   // for this callback.
   server_->Publish(channel, stamp, reinterpret_cast<const std::uint8_t*>(json.data()), json.size());

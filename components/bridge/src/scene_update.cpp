@@ -3,9 +3,12 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "scene_json.hpp"
+
 namespace footfall::bridge {
 
 using nlohmann::json;
+using namespace scene_json;
 
 namespace {
 
@@ -14,9 +17,6 @@ constexpr double kSoleLength = 0.22, kSoleWidth = 0.12, kSoleThickness = 0.01;
 // Kept per request for its revisions; older requests are forgotten.
 constexpr std::uint32_t kRequestsKept = 16;
 
-json Time(const builtin_interfaces::msg::Time& t) { return {{"sec", t.sec() < 0 ? 0 : t.sec()}, {"nsec", t.nanosec()}}; }
-json Color(double r, double g, double b, double a) { return {{"r", r}, {"g", g}, {"b", b}, {"a", a}}; }
-json Vec(double x, double y, double z) { return {{"x", x}, {"y", y}, {"z", z}}; }
 json Pose(const geometry_msgs::msg::Pose& p) {
   return {{"position", Vec(p.position().x(), p.position().y(), p.position().z())},
           {"orientation",
@@ -37,20 +37,11 @@ json LevelledPose(const geometry_msgs::msg::Pose& base) {
           {"orientation", {{"x", 0.0}, {"y", 0.0}, {"z", std::sin(yaw / 2)}, {"w", std::cos(yaw / 2)}}}};
 }
 
-json Entity(const std::string& id, const std::string& frame, const builtin_interfaces::msg::Time& stamp) {
-  return {{"timestamp", Time(stamp)}, {"frame_id", frame},    {"id", id},       {"lifetime", {{"sec", 0}, {"nsec", 0}}},
-          {"frame_locked", false},    {"metadata", json::array()}, {"arrows", json::array()}, {"cubes", json::array()},
-          {"spheres", json::array()}, {"cylinders", json::array()}, {"lines", json::array()}, {"triangles", json::array()},
-          {"texts", json::array()},   {"models", json::array()}};
-}
-
 // Deletes entity `id` if it is older than `stamp` (the new answer's; the entity to go
 // carries an earlier request's stamp).
 json Deletion(const std::string& id, const builtin_interfaces::msg::Time& stamp) {
   return {{"timestamp", Time(stamp)}, {"type", 0}, {"id", id}};  // 0: MATCHING_ID
 }
-
-json KeyValue(const std::string& k, const std::string& v) { return {{"key", k}, {"value", v}}; }
 
 }  // namespace
 
@@ -131,6 +122,15 @@ std::string SceneUpdateJsonSchema() {
                   {"type", "object"},
                   {"properties", {{"pose", pose}, {"size", vector3}, {"color", color}}},
                   {"required", {"pose", "size", "color"}}};
+  const json cylinder{{"title", "foxglove.CylinderPrimitive"},
+                      {"type", "object"},
+                      {"properties",
+                       {{"pose", pose},
+                        {"size", vector3},
+                        {"bottom_scale", {{"type", "number"}}},
+                        {"top_scale", {{"type", "number"}}},
+                        {"color", color}}},
+                      {"required", {"pose", "size", "bottom_scale", "top_scale", "color"}}};
   const json line{{"title", "foxglove.LinePrimitive"},
                   {"type", "object"},
                   {"properties",
@@ -158,7 +158,7 @@ std::string SceneUpdateJsonSchema() {
         {"arrows", any_array},
         {"cubes", {{"type", "array"}, {"items", cube}}},
         {"spheres", any_array},
-        {"cylinders", any_array},
+        {"cylinders", {{"type", "array"}, {"items", cylinder}}},
         {"lines", {{"type", "array"}, {"items", line}}},
         {"triangles", any_array},
         {"texts", any_array},

@@ -52,8 +52,9 @@ int main(int argc, char** argv) {
       if (duration_s > 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >= duration_s) break;
     }
     const auto s = bridge.stats();
-    fmt::print("footfall bridge: {} messages sent, {} dropped for slow clients, {} clients closed for malformed frames\n", s.sent,
-               s.dropped, s.closed_malformed);
+    fmt::print("footfall bridge: {} messages sent, {} dropped for slow clients, {} clients closed for malformed frames, "
+               "{} robot states not drawn (invalid)\n",
+               s.sent, s.dropped, s.closed_malformed, bridge.robot_states_refused());
   } catch (const std::exception& e) {
     fmt::print(stderr, "footfall bridge: {}\n", e.what());
     return 2;

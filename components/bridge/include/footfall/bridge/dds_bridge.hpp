@@ -6,9 +6,10 @@
 // When the graph has /sim/world (the simulator's truth) and no /tf, the bridge serves a
 // /tf made from it (tf2_msgs/msg/TFMessage: world -> pelvis, left_foot, right_foot,
 // camera_optical, and world -> vio_odom), so Foxglove's 3D panel can follow the robot.
-// When the graph has /terrain/map or /planning/footsteps, the bridge also serves
-// /footfall/scene: foxglove.SceneUpdate JSON with the planar regions' outlines and the
-// plan's and revision's soles (scene_update.hpp).
+// When the graph has /terrain/map, /planning/footsteps or /robot/state, the bridge also
+// serves /footfall/scene: foxglove.SceneUpdate JSON with the planar regions' outlines, the
+// plan's and revision's soles (scene_update.hpp) and the robot's links (robot_scene.hpp;
+// in a build with footfall_control).
 #pragma once
 
 #include <map>
@@ -25,6 +26,8 @@
 #include "footfall/runtime/idl_schema.hpp"
 
 namespace footfall::bridge {
+
+class RobotSceneBuilder;
 
 struct DdsBridgeOptions {
   runtime::DdsOptions dds;
@@ -50,6 +53,8 @@ class DdsBridge {
   /// Topics advertised so far, and "topic: reason" for those that could not be.
   std::vector<std::string> topics() const;
   std::vector<std::string> skipped() const;
+  /// RobotStates on /robot/state not drawn because they were invalid (robot_scene.hpp).
+  std::uint64_t robot_states_refused() const;
 
  private:
   void DiscoverLoop();
@@ -57,8 +62,9 @@ class DdsBridge {
   void OnClientMessage(const ClientChannel& channel, const std::uint8_t* data, std::size_t size);
   /// The /footfall/scene channel, advertised on first use. Under mutex_.
   std::uint32_t SceneChannel();
-  /// A map's or plan's SceneUpdate to the scene channel (DDS listener threads).
-  void PublishScene(std::uint32_t channel, bool map, std::uint64_t stamp, const std::uint8_t* data, std::size_t size);
+  enum class SceneInput { kNone, kMap, kPlan, kRobot };
+  /// A map's, plan's or robot state's SceneUpdate to the scene channel (DDS listener threads).
+  void PublishScene(std::uint32_t channel, SceneInput input, std::uint64_t stamp, const std::uint8_t* data, std::size_t size);
 
   DdsBridgeOptions options_;
   runtime::IdlSchema schema_;
@@ -72,8 +78,11 @@ class DdsBridge {
   std::map<std::string, std::unique_ptr<runtime::DdsWriter>> writers_;  // client publishing, by topic
   std::uint32_t tf_channel_ = 0;  // the /tf made from /sim/world; 0 until it exists
   std::uint32_t scene_channel_ = 0;  // /footfall/scene; 0 until a map or plan topic exists
-  std::mutex scene_mutex_;           // the builder (maps and plans arrive on DDS threads)
+  mutable std::mutex scene_mutex_;   // the builders (maps, plans, states arrive on DDS threads)
   SceneBuilder scene_;
+  // Under scene_mutex_ too; null in a build without footfall_control. A shared_ptr because
+  // it deletes a type this header leaves incomplete.
+  std::shared_ptr<RobotSceneBuilder> robot_scene_;
 
   std::atomic<bool> stop_{false};
   std::thread discover_thread_;
