@@ -15,16 +15,17 @@ void Strand::Post(Task task) { Push(Entry{std::move(task), {}}); }
 void Strand::Post(std::weak_ptr<StrandRunnable> runnable) { Push(Entry{Task(), std::move(runnable)}); }
 
 void Strand::Push(Entry e) {
-  bool schedule = false;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    tasks_.push_back(std::move(e));
-    if (!scheduled_) {
-      scheduled_ = true;
-      schedule = true;
-    }
-  }
-  if (schedule) executor_->Schedule(shared_from_this());
+  std::lock_guard<std::mutex> lock(mutex_);
+  tasks_.push_back(std::move(e));
+  if (scheduled_) return;
+  scheduled_ = true;
+  // Into the ready queue before the lock goes: while scheduled_ is set the strand must be
+  // there (or running). Scheduled after the unlock, another thread's post could see it set
+  // while the ready queue was still empty, skip scheduling, and a lock-step driver's
+  // RunUntilIdle() right after that post ran nothing: a late joiner of a latched topic got
+  // no sample (1 in about 1,000 runs of the late-joiner test, release). Lock order: a
+  // strand's mutex, then the executor's; nothing takes them the other way round.
+  executor_->Schedule(shared_from_this());
 }
 
 namespace {
