@@ -7,9 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
-#include <boost/asio.hpp>
-#include <boost/beast/core.hpp>
-#include <boost/beast/websocket.hpp>
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -23,6 +20,7 @@
 #include "footfall/runtime/context.hpp"
 #include "footfall_msgs/types.hpp"
 #include "json_schema_check.hpp"
+#include "scene_client.hpp"
 
 namespace fb = footfall::bridge;
 namespace fc = footfall::control;
@@ -225,9 +223,6 @@ class StatePublisher : public fr::Component {
   std::shared_ptr<fr::Publisher<footfall::msg::RobotState>> states;
 };
 
-namespace asio = boost::asio;
-namespace beast = boost::beast;
-namespace websocket = beast::websocket;
 
 }  // namespace
 
@@ -246,13 +241,7 @@ TEST(RobotScene, TheBridgeDrawsTheRobotFromRobotState) {
   bo.server.port = 0;
   fb::DdsBridge bridge(bo);
 
-  asio::io_context io;
-  websocket::stream<asio::ip::tcp::socket> ws(io);
-  asio::ip::tcp::resolver resolver(io);
-  asio::connect(ws.next_layer(), resolver.resolve("127.0.0.1", std::to_string(bridge.port())));
-  ws.set_option(websocket::stream_base::decorator(
-      [](websocket::request_type& req) { req.set(beast::http::field::sec_websocket_protocol, "foxglove.websocket.v1"); }));
-  ws.handshake("127.0.0.1", "/");
+  fb::test::SceneClient client(bridge.port());
 
   // Good states 100 ms apart (stamps), each followed by one in the wrong frame.
   std::atomic<bool> done{false};
@@ -266,25 +255,10 @@ TEST(RobotScene, TheBridgeDrawsTheRobotFromRobotState) {
     }
   });
   const json schema = json::parse(fb::SceneUpdateJsonSchema());
-  json scene_channel, robot;
-  bool subscribed = false;
+  json robot;
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (robot.is_null() && std::chrono::steady_clock::now() < until) {
-    beast::flat_buffer b;
-    ws.read(b);
-    const std::string text = beast::buffers_to_string(b.cdata());
-    if (ws.got_text()) {
-      const json j = json::parse(text);
-      if (j["op"] != "advertise") continue;
-      for (const auto& c : j["channels"])
-        if (c["topic"] == fb::kSceneTopic) scene_channel = c;
-      if (!scene_channel.is_null() && !subscribed) {
-        ws.text(true);
-        ws.write(asio::buffer(json{{"op", "subscribe"}, {"subscriptions", {{{"id", 1}, {"channelId", scene_channel["id"]}}}}}.dump()));
-        subscribed = true;
-      }
-      continue;
-    }
+    const std::string text = client.NextMessageData();
     // Message Data: opcode 1, subscription id (4), timestamp (8), payload.
     ASSERT_GE(text.size(), 13u);
     const json u = json::parse(text.substr(13));
@@ -298,6 +272,7 @@ TEST(RobotScene, TheBridgeDrawsTheRobotFromRobotState) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   done = true;
   publisher.join();
+  const json& scene_channel = client.scene_channel();
   ASSERT_FALSE(scene_channel.is_null()) << "no /footfall/scene advertised for /robot/state";
   ASSERT_FALSE(robot.is_null()) << "no robot entity";
   EXPECT_EQ(robot["frame_id"], "pelvis");

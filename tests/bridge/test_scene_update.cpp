@@ -6,9 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
-#include <boost/asio.hpp>
-#include <boost/beast/core.hpp>
-#include <boost/beast/websocket.hpp>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -19,6 +16,7 @@
 #include "footfall/runtime/context.hpp"
 #include "footfall_msgs/types.hpp"
 #include "json_schema_check.hpp"
+#include "scene_client.hpp"
 
 namespace fb = footfall::bridge;
 namespace fr = footfall::runtime;
@@ -189,9 +187,6 @@ class Publisher : public fr::Component {
   std::shared_ptr<fr::Publisher<footfall::msg::FootstepPlan>> plans;
 };
 
-namespace asio = boost::asio;
-namespace beast = boost::beast;
-namespace websocket = beast::websocket;
 
 }  // namespace
 
@@ -210,14 +205,7 @@ TEST(SceneUpdate, TheBridgeAdvertisesAndSendsTheScene) {
   bo.server.port = 0;
   fb::DdsBridge bridge(bo);
 
-  asio::io_context io;
-  websocket::stream<asio::ip::tcp::socket> ws(io);
-  asio::ip::tcp::resolver resolver(io);
-  asio::connect(ws.next_layer(), resolver.resolve("127.0.0.1", std::to_string(bridge.port())));
-  ws.set_option(websocket::stream_base::decorator(
-      [](websocket::request_type& req) { req.set(beast::http::field::sec_websocket_protocol, "foxglove.websocket.v1"); }));
-  ws.handshake("127.0.0.1", "/");
-  ws.next_layer().non_blocking(false);
+  fb::test::SceneClient client(bridge.port());
 
   std::atomic<bool> done{false};
   std::thread publisher([&] {
@@ -230,25 +218,10 @@ TEST(SceneUpdate, TheBridgeAdvertisesAndSendsTheScene) {
     }
   });
   // Advertisements until /footfall/scene appears; then subscribe and read entities.
-  json scene_channel;
-  bool subscribed = false, got_map = false, got_plan = false;
+  bool got_map = false, got_plan = false;
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while ((!got_map || !got_plan) && std::chrono::steady_clock::now() < until) {
-    beast::flat_buffer b;
-    ws.read(b);
-    const std::string text = beast::buffers_to_string(b.cdata());
-    if (ws.got_text()) {
-      const json j = json::parse(text);
-      if (j["op"] != "advertise") continue;
-      for (const auto& c : j["channels"])
-        if (c["topic"] == fb::kSceneTopic) scene_channel = c;
-      if (!scene_channel.is_null() && !subscribed) {
-        ws.text(true);
-        ws.write(asio::buffer(json{{"op", "subscribe"}, {"subscriptions", {{{"id", 1}, {"channelId", scene_channel["id"]}}}}}.dump()));
-        subscribed = true;
-      }
-      continue;
-    }
+    const std::string text = client.NextMessageData();
     // Message Data: opcode 1, subscription id (4), timestamp (8), payload.
     ASSERT_GE(text.size(), 13u);
     ASSERT_EQ(static_cast<std::uint8_t>(text[0]), 1);
@@ -269,6 +242,7 @@ TEST(SceneUpdate, TheBridgeAdvertisesAndSendsTheScene) {
   }
   done = true;
   publisher.join();
+  const json& scene_channel = client.scene_channel();
   ASSERT_FALSE(scene_channel.is_null()) << "no /footfall/scene advertised";
   EXPECT_EQ(scene_channel["encoding"], "json");
   EXPECT_EQ(scene_channel["schemaName"], "foxglove.SceneUpdate");
