@@ -12,6 +12,7 @@ add_library(footfall_control STATIC
   src/state_estimator.cpp
   src/walking_state_machine.cpp
   src/plan_gate.cpp
+  src/goal_steering.cpp
   src/walking_controller.cpp)
 target_include_directories(footfall_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(footfall_control PUBLIC Eigen3::Eigen)

@@ -12,6 +12,7 @@
 #include <limits>
 #include <mutex>
 
+#include "footfall/control/goal_steering.hpp"
 #include "footfall/control/plan_gate.hpp"
 #include "footfall/control/walking_controller.hpp"
 #include "footfall/msg_conversion/geometry.hpp"
@@ -125,8 +126,15 @@ class WalkingControllerComponent : public runtime::Component {
         "/controller/walk", QosProfile::Reliable(1),
         [this](const std::shared_ptr<const footfall::msg::WalkCommand>& w) { OnWalk(*w); });
     goal_tolerance_m_ = declare_parameter<double>("goal_tolerance_m", 0.1, {"a goal pose this near is reached: stop, m", 0.01, 5.0});
-    max_heading_error_rad_ = declare_parameter<double>(
-        "max_heading_error_rad", 0.4, {"steering toward a goal: the commanded direction turns at most this far from the base's heading, rad", 0.05, 1.6});
+    steering_options_.max_heading_error_rad = declare_parameter<double>(
+        "max_heading_error_rad", steering_options_.max_heading_error_rad,
+        {"steering toward a goal: the commanded direction turns at most this far from the base's heading, rad", 0.05, 1.6});
+    steering_options_.min_turn_radius_m = declare_parameter<double>(
+        "min_turn_radius_m", steering_options_.min_turn_radius_m,
+        {"steering toward a goal: the tightest arc walked; a goal inside it is walked on from until it can be turned onto, m", 0.1, 10.0});
+    steering_options_.resume_margin = declare_parameter<double>(
+        "turn_resume_margin", steering_options_.resume_margin,
+        {"steering toward a goal: after walking on, the turn resumes once an arc this many times min_turn_radius_m reaches the goal", 1.0, 3.0});
     goal_sub_ = create_subscription<geometry_msgs::msg::PoseStamped>(
         "/goal_pose", QosProfile::Latched(),
         [this](const std::shared_ptr<const geometry_msgs::msg::PoseStamped>& g) { OnGoal(*g); });
@@ -462,10 +470,9 @@ class WalkingControllerComponent : public runtime::Component {
 
   static double WrapPi(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
-  // Heads for the goal: the commanded direction points at it, turned at most
-  // max_heading_error_rad from the base's heading (a walker turns while it walks; the
-  // planner's yaw cost and reachable region do the rest, Sec. V). Within goal_tolerance_m
-  // it stops, once.
+  // Heads for the goal (control::SteerTowardGoal: turned at most max_heading_error_rad from
+  // the base's heading, or straight on while the goal is inside the turning circle). Within
+  // goal_tolerance_m it stops, once.
   void SteerTowardGoal(double t, double yaw) {
     const double c = std::cos(start_yaw_), sn = std::sin(start_yaw_);
     const Eigen::Vector2d goal = start_xy_ + Eigen::Vector2d(c * steer_goal_.x() - sn * steer_goal_.y(), sn * steer_goal_.x() + c * steer_goal_.y());
@@ -480,7 +487,14 @@ class WalkingControllerComponent : public runtime::Component {
       }
       return;
     }
-    heading_ = yaw + std::clamp(WrapPi(std::atan2(to.y(), to.x()) - yaw), -max_heading_error_rad_, max_heading_error_rad_);
+    const control::SteeringCommand steer = control::SteerTowardGoal(yaw, to, steering_options_, steering_mode_);
+    heading_ = steer.heading;
+    if (steer.mode != steering_mode_) {
+      steering_mode_ = steer.mode;
+      logger()->info("goal {:.2f} m away at {:.2f} rad from the heading: {}", to.norm(), steer.bearing_error,
+                     steer.mode == control::SteeringMode::kWalkOn ? "inside the turning circle, walking on until it can be turned onto"
+                                                              : "turning onto it while walking");
+    }
   }
 
   // One line when the planner is lost and one when it is back (control thread, rare).
@@ -664,7 +678,9 @@ class WalkingControllerComponent : public runtime::Component {
   // Control thread: the goal being walked to, in the start frame, and the start pose.
   bool steering_ = false, goal_reached_ = false;
   Eigen::Vector2d steer_goal_ = Eigen::Vector2d::Zero(), start_xy_ = Eigen::Vector2d::Zero();
-  double start_yaw_ = 0.0, goal_tolerance_m_ = 0.1, max_heading_error_rad_ = 0.4;
+  double start_yaw_ = 0.0, goal_tolerance_m_ = 0.1;
+  control::GoalSteeringOptions steering_options_;
+  control::SteeringMode steering_mode_ = control::SteeringMode::kArc;
   Eigen::Vector3d walk_command_ = Eigen::Vector3d::Zero();
   std::shared_ptr<runtime::Publisher<footfall::msg::JointCommand>> command_pub_;
   std::shared_ptr<runtime::Publisher<footfall::msg::FootstepRequest>> request_pub_;
