@@ -257,6 +257,41 @@ TEST(WalkingController, PlanAnsweringARequestMadeBeforeTheStopIsRefused) {
   EXPECT_EQ(loop.not_ok, 0);
 }
 
+// A stop asked early in a swing, before that swing's request is due: the request must not
+// go out, or its answer (steps with no forward bias, the command being zero) is taken, as
+// it answers a request made after the stop, and the robot walks on. Seen on the stepping
+// stones, `stop_after_distance_m` 2.15: 3 of 8 lock-step trials walked on to the goal.
+TEST(WalkingController, AStopEarlyInASwingAsksForNoMoreSteps) {
+  Loop loop;
+  loop.controller.SetWalkCommand(Eigen::Vector3d(0.3, 0, 0));
+  loop.RunUntil(0.5);
+  const auto plan = StraightWalk(12, 0.21);
+  ASSERT_TRUE(loop.controller.SetPlan(plan, loop.t));
+  bool stopped = false;
+  int requests_after_stop = 0;
+  loop.RunUntil(8.0, [&](double t) {
+    if (!stopped && loop.controller.signals().completed_steps == 3 && loop.controller.signals().swinging) {
+      loop.controller.SetWalkCommand(Eigen::Vector3d::Zero());
+      loop.controller.RequestStop(t);
+      stopped = true;
+    }
+    if (loop.controller.FootstepRequestNeeded(t)) {
+      loop.controller.MakeFootstepRequest(t);
+      if (stopped) ++requests_after_stop;
+    }
+  });
+  ASSERT_TRUE(stopped);
+  EXPECT_EQ(requests_after_stop, 0);
+  EXPECT_EQ(loop.controller.state(), WalkingState::kStanding);
+  EXPECT_EQ(loop.controller.buffer().completed_steps(), 4);
+  // A new command walks again: the standing robot asks for steps.
+  loop.controller.SetWalkCommand(Eigen::Vector3d(0.3, 0, 0));
+  bool asked = false;
+  loop.RunUntil(loop.t + 1.0, [&](double t) { asked |= loop.controller.FootstepRequestNeeded(t); });
+  EXPECT_TRUE(asked);
+  EXPECT_EQ(loop.not_ok, 0);
+}
+
 TEST(WalkingController, PlannerSilentPastTimeoutStops) {
   WalkingControllerOptions o = Loop::Options();
   o.planner_timeout_s = 1.0;

@@ -379,6 +379,8 @@ class WalkingControllerComponent : public runtime::Component {
       controller_->SetWalkCommand(Eigen::Vector3d::Zero());
       controller_->RequestStop(t);
       stopped_for_distance_ = true;
+      logger()->info("stopping at {:.2f} s, {:.2f} m from the start (stop_after_distance_m {:.2f}); buffer {} step(s)", t,
+                     controller_->signals().com.x() - start_x_, stop_at_x_, controller_->buffer().size());
     }
     const auto tick_start = std::chrono::steady_clock::now();
     const JointTargets out = controller_->Tick(in, t);  // validates the input itself (kBadInput)

@@ -457,6 +457,7 @@ void WalkingController::RequestStop(double t) {
   // A plan in flight answers a request made while walking: applied now it would refill the
   // buffer and walk on past the stop (seen on the stepping stones: 6 of 20 stops walked on).
   stop_fence_seq_ = next_seq_;
+  stopping_ = true;
 }
 
 bool WalkingController::FootstepRequestNeeded(double t) const {
@@ -464,6 +465,10 @@ bool WalkingController::FootstepRequestNeeded(double t) const {
   const WalkingState s = machine_.state();
   if (s == WalkingState::kFallen || s == WalkingState::kFault) return false;
   if (swing_active_ && buffer_.swinging(t)) {
+    // A stop: the swing is walked out and nothing more asked for. A request now would be
+    // answered after the stop fence, so taken, and the robot walked on (with no command
+    // the planner still returns steps): 3 of 8 stops on the stones did.
+    if (stopping_) return false;
     const double frac = (t - buffer_.step_start_time(0)) / buffer_.step(0).single_support_s;
     return !requested_this_swing_ && frac >= options_.request_phase;
   }

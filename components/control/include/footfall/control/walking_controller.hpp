@@ -152,10 +152,15 @@ class WalkingController {
   /// Changes one buffered step (0 = next landing).
   ChangeResult ModifyStep(int index, const Footstep& step, double t);
   /// Stop on request: drop every step after the swinging one; ends in double support. Plans
-  /// answering requests made before the stop are refused from now on (they would walk on).
+  /// answering requests made before the stop are refused from now on (they would walk on),
+  /// and no request goes out until a non-zero walk command.
   void RequestStop(double t);
   /// Commanded walking velocity for requests (vx, vy m/s, yaw rate rad/s).
-  void SetWalkCommand(const Eigen::Vector3d& command) { command_ = command; }
+  /// A non-zero command also ends a stop (RequestStop): requests go out again.
+  void SetWalkCommand(const Eigen::Vector3d& command) {
+    command_ = command;
+    if (command.norm() > 1e-9) stopping_ = false;
+  }
 
   /// True when the planner should be asked now (once per single support, DESIGN.md; and
   /// periodically while standing with a non-zero walk command).
@@ -228,6 +233,7 @@ class WalkingController {
   double last_swing_retarget_s_ = -1.0;
   std::uint32_t next_seq_ = 1;
   std::uint32_t stop_fence_seq_ = 0;  // plans answering requests before this are refused (RequestStop)
+  bool stopping_ = false;              // RequestStop until a non-zero walk command: no requests in the swing
   struct RequestRecord {
     std::uint32_t seq = 0;
     FootPose stance;
