@@ -479,7 +479,8 @@ TEST_F(FootstepPlannerComponentTest, MapTooOldForTheRequestGivesRejectedWithReas
 TEST_F(FootstepPlannerComponentTest, RequestNewerThanTheVioWaitsForItsPoseThenIsAnswered) {
   SendMap(FloorMap(1.0));
   plans_->clear();
-  g_.Publish(*request_pub_, Request(1.02, 21));  // the newest VIO pose is at 1.01 s
+  // The newest VIO pose is at 1.01 s: 15 ms is beyond pose_extrapolation_s (12 ms).
+  g_.Publish(*request_pub_, Request(1.025, 21));
   g_.Spin();
   EXPECT_TRUE(plans_->empty()) << "answered before the VIO reached the request's stamp";
   geometry_msgs::msg::PoseStamped p;

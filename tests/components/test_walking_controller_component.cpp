@@ -432,17 +432,18 @@ TEST_F(WalkingControllerComponentTest, GoalPoseIsCheckedThenSteersTheCommand) {
   Run(400);
   ASSERT_FALSE(requests_->empty());
   EXPECT_NEAR(requests_->back().command().y(), 0.0, 1e-6) << "a refused goal steered the robot";
-  // 2 m to the left: the command turns left, by at most max_heading_error_rad (0.4).
-  g.pose().position().y(2.0);
+  // 3 m to the left (outside the 1 m turning circle): the command turns left, by at most
+  // max_heading_error_rad (0.7).
+  g.pose().position().y(3.0);
   g_.Publish(goal_pub, g);
   g_.Spin();
-  EXPECT_TRUE(log_->Contains("goal (0.00, 2.00) m from the start: steering toward it")) << log_->All();
+  EXPECT_TRUE(log_->Contains("goal (0.00, 3.00) m from the start: steering toward it")) << log_->All();
   requests_->clear();
   Run(400);
   ASSERT_FALSE(requests_->empty());
   const auto& c = requests_->back().command();
   EXPECT_GT(c.y(), 0.05) << "the command did not turn toward the goal";
-  EXPECT_LE(std::atan2(c.y(), c.x()), 0.4 + 1e-6);
+  EXPECT_LE(std::atan2(c.y(), c.x()), 0.7 + 1e-6);
 }
 
 // A state in another frame, or one stamped before the last, is no tick to run: it is

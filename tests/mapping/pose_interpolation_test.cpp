@@ -74,6 +74,27 @@ TEST(PoseBuffer, LookupAheadCarriesTheNewestMotionForwardWithinItsLimit) {
   EXPECT_NEAR(sparse.LookupAhead(0.205, 0.05, 0.012).pose.translation().x(), 0.06, 1e-12);
 }
 
+// The VIO's white noise (1 mm per axis, as the simulated VIO's default) must not be
+// multiplied when a pose is carried forward: from the two newest 200 Hz samples, +-1 mm of
+// alternating noise carried 10 ms ahead is off by 5 mm; over the 50 ms baseline, under 1.5 mm.
+TEST(PoseBuffer, LookupAheadTakesItsVelocityOverABaselineNotFromTheNoise) {
+  PoseBuffer buf;
+  for (int i = 0; i <= 100; ++i) {
+    const double t = i * 0.005, noise = (i % 2 == 0 ? 1.0 : -1.0) * 0.001;
+    ASSERT_TRUE(buf.Push(At(t, t * 0.3 + noise, 0.0)));
+  }
+  const double t = 0.51;
+  const double truth = t * 0.3;
+  const double baseline_error = std::abs(buf.LookupAhead(t, 0.05, 0.012).pose.translation().x() - truth);
+  const double adjacent_error = std::abs(buf.LookupAhead(t, 0.05, 0.012, 0.0).pose.translation().x() - truth);
+  EXPECT_NEAR(adjacent_error, 0.001 * (1 + 2 * 0.010 / 0.005), 1e-9);  // the old estimate
+  EXPECT_LT(baseline_error, 0.0015);
+  // Without noise the baseline changes nothing (constant velocity).
+  PoseBuffer clean;
+  for (int i = 0; i <= 100; ++i) ASSERT_TRUE(clean.Push(At(i * 0.005, i * 0.005 * 0.3, 0.0)));
+  EXPECT_NEAR(clean.LookupAhead(t, 0.05, 0.012).pose.translation().x(), truth, 1e-9);
+}
+
 TEST(LevelledFrame, KeepsYawDropsRollAndPitch) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = (Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) *

@@ -108,11 +108,13 @@ PoseLookup PoseBuffer::Lookup(double t, double tolerance_s) const {
 
 double PoseBuffer::newest_stamp() const { return size_ == 0 ? -std::numeric_limits<double>::infinity() : At(size_ - 1).stamp_s; }
 
-PoseLookup PoseBuffer::LookupAhead(double t, double tolerance_s, double max_ahead_s) const {
+PoseLookup PoseBuffer::LookupAhead(double t, double tolerance_s, double max_ahead_s, double velocity_baseline_s) const {
   if (size_ < 2 || !(t > At(size_ - 1).stamp_s) || t - At(size_ - 1).stamp_s > max_ahead_s) return Lookup(t, tolerance_s);
-  const StampedPose& a = At(size_ - 2);
   const StampedPose& b = At(size_ - 1);
-  if (b.stamp_s - a.stamp_s > 2.0 * tolerance_s) return Lookup(t, tolerance_s);  // too sparse to know the velocity
+  std::size_t ia = size_ - 2;  // walk back to the baseline: the noise is divided by the span
+  while (ia > 0 && b.stamp_s - At(ia).stamp_s < velocity_baseline_s) --ia;
+  const StampedPose& a = At(ia);
+  if (b.stamp_s - a.stamp_s > 2.0 * tolerance_s + velocity_baseline_s) return Lookup(t, tolerance_s);  // too sparse to know the velocity
   PoseLookup r;
   r.ok = true;
   r.gap_s = t - b.stamp_s;

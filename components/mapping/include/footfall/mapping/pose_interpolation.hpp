@@ -45,11 +45,13 @@ class PoseBuffer {
   /// the buffered span by more than tolerance_s.
   PoseLookup Lookup(double t, double tolerance_s) const;
   /// As Lookup, except for a t after the newest sample by at most max_ahead_s: the pose is
-  /// then carried forward at the velocity of the two newest samples (constant velocity,
-  /// translation and rotation), not held. At 200 Hz VIO and walking speeds, carrying 10 ms
-  /// forward is off by well under a millimetre, while waiting for the next sample costs a
-  /// request up to a VIO period. Needs two samples no more than 2 tolerance_s apart.
-  PoseLookup LookupAhead(double t, double tolerance_s, double max_ahead_s) const;
+  /// then carried forward at constant velocity (translation and rotation), not held. The
+  /// velocity is that from the newest sample at least velocity_baseline_s older than the
+  /// newest (or the oldest held) to the newest: from two adjacent 200 Hz samples the VIO's
+  /// white noise is multiplied by about 4 when carried 12 ms ahead, which cost 4 of 20
+  /// lock-step stepping-stone trials (missteps and a fall; docs/planning.md). Needs the two
+  /// samples no more than 2 tolerance_s + velocity_baseline_s apart.
+  PoseLookup LookupAhead(double t, double tolerance_s, double max_ahead_s, double velocity_baseline_s = 0.05) const;
   /// The newest stamp (-inf when empty).
   double newest_stamp() const;
   std::size_t size() const { return size_; }
