@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "footfall/planning/footstep_planner.hpp"
+#include "footfall/planning/replan_policy.hpp"
 #include "stepping_stone_maps.hpp"
 
 namespace footfall::planning {
@@ -255,6 +256,110 @@ TEST(Replanning, AStoneCutInTwoRegionsIsInvalidButCarried) {
   low.z = 0.07;
   planner.AssessPlan(s.stance, &low, 1, s.map, &a);
   EXPECT_EQ(a.steps[0].overhang_m, 0.06);
+}
+
+// A stance stone, a landing stone 0.30 x 0.28 m centred at (0.30 + landing_dx, 0.16) and a
+// 0.36 m stone at (0.62, -0.17) for the second step, tops at 0.1 m, 1 cm apart sideways; the stance
+// foot is the right one at (stance_x, -0.1).
+TestScene PulledStoneCourse(double landing_dx, double stance_x = 0.0) {
+  TestScene s;
+  s.boxes.push_back(testing::Box("stance", -0.05, -0.1, 0.1, 0.40, 0.30));
+  s.boxes.push_back(testing::Box("landing", 0.30 + landing_dx, 0.16, 0.1, 0.30, 0.28));
+  s.boxes.push_back(testing::Box("next", 0.62, -0.17, 0.1, 0.36, 0.36));
+  testing::Rasterize(&s);
+  s.stance.side = Side::kRight;
+  s.stance.x = stance_x;
+  s.stance.y = -0.1;
+  s.stance.z = 0.1;
+  return s;
+}
+
+TEST(Replanning, AssessPlanReachesShowAStoneMovedUnderAStillValidSole) {
+  // The landing stone pulled 3 cm toward the toe (the paper's rope, Sec. VII-B), the sole
+  // centred on it still valid: the heel side's reach shrinks by 3 cm and the toe side's
+  // grows by 3 cm (within a cell), the sides' do not change; SupportShift reads a 3 cm move
+  // along the sole's x. One edge a cell nearer (the mapper's flicker) is no move.
+  FootstepPlanner planner(TestOptions());
+  const TestScene s = PulledStoneCourse(0.0);
+  Footstep step;
+  step.side = Side::kLeft;
+  step.x = 0.30;
+  step.y = 0.16;
+  step.z = 0.1;
+  PlanAssessment before, after, flicker;
+  planner.AssessPlan(s.stance, &step, 1, s.map, &before);
+  const SupportReach& r0 = before.steps[0].reach;
+  for (int k = 0; k < 4; ++k) EXPECT_TRUE(r0.seen[k]) << k;
+  EXPECT_NEAR(r0.m[0], 0.15, 0.011);  // toe side: half the stone's length
+  EXPECT_NEAR(r0.m[1], 0.15, 0.011);  // heel side
+  EXPECT_NEAR(r0.m[2], 0.14, 0.011);  // left: half its width
+  EXPECT_NEAR(r0.m[3], 0.14, 0.011);
+  const TestScene moved = PulledStoneCourse(0.03);
+  planner.AssessPlan(s.stance, &step, 1, moved.map, &after);
+  EXPECT_TRUE(after.steps[0].valid()) << ToString(after.steps[0].why);
+  const SupportReach& r1 = after.steps[0].reach;
+  EXPECT_NEAR(r1.m[0] - r0.m[0], 0.03, 0.011);
+  EXPECT_NEAR(r1.m[1] - r0.m[1], -0.03, 0.011);
+  EXPECT_NEAR(r1.m[2], r0.m[2], 1e-9);
+  double sx = 0.0, sy = 0.0;
+  ASSERT_TRUE(SupportShift(r0, r1, 0.02, &sx, &sy));
+  EXPECT_NEAR(sx, 0.03, 0.011);
+  EXPECT_EQ(sy, 0.0);
+  // The back edge a cell nearer, the front where it was: one side only, no move.
+  TestScene cut = s;
+  cut.boxes[1].center.x() += 0.005;
+  cut.boxes[1].size.x() -= 0.01;
+  testing::Rasterize(&cut);
+  planner.AssessPlan(s.stance, &step, 1, cut.map, &flicker);
+  EXPECT_FALSE(SupportShift(r0, flicker.steps[0].reach, 0.0, &sx, &sy));
+  // The stone gone: nothing under the centre, no evidence either way.
+  TestScene gone = s;
+  gone.boxes.erase(gone.boxes.begin() + 1);
+  testing::Rasterize(&gone);
+  planner.AssessPlan(s.stance, &step, 1, gone.map, &flicker);
+  for (int k = 0; k < 4; ++k) EXPECT_FALSE(flicker.steps[0].reach.seen[k]) << k;
+  EXPECT_FALSE(SupportShift(r0, flicker.steps[0].reach, 0.0, &sx, &sy));
+}
+
+TEST(Replanning, ALandingHintGivesARevisionTheSamplesMiss) {
+  // The landing stone pulled 8 cm: from the stance foot at x = 0.008 the sole fits on it only
+  // at the far end of the reachable region (sole centre x in about [0.35, 0.358] against
+  // max_step_x 0.35 + 0.008), a sliver 12 samples miss. The old landing carried 5.6 cm with
+  // the stone (the hint) lies in it: with it Replan answers with the hint as its landing;
+  // without it, it finds nothing.
+  PlannerOptions o = TestOptions();
+  o.max_samples = 12;  // a budget that rarely hits the sliver
+  o.stall_samples = 0;
+  o.refine_iterations = 0;
+  o.adjust_iterations = 0;
+  o.min_steps = 1;  // the landing alone is an answer: the test is about finding it
+  o.max_steps = 2;
+  FootstepPlanner planner(o);
+  const TestScene moved = PulledStoneCourse(0.08, 0.008);
+  std::array<Footstep, 2> old{};
+  old[0] = {Side::kLeft, 0.30, 0.16, 0.1, 0.0, -1, 0.0};
+  old[1] = {Side::kRight, 0.62, -0.17, 0.1, 0.0, -1, 0.0};
+  PlanRequest req = RequestFor(moved);
+  PlanResult without, with;
+  EXPECT_NE(planner.Replan(req, old.data(), 2, moved.map, &without), PlanStatus::kOk) << "the samples found the sliver";
+  Footstep hint = old[0];
+  hint.x += 0.056;
+  ASSERT_EQ(planner.Replan(req, old.data(), 2, moved.map, &with, -1, &hint), PlanStatus::kOk) << with.Reason();
+  EXPECT_TRUE(with.revised);
+  EXPECT_EQ(with.kept_steps, 0);
+  EXPECT_EQ(with.steps[0].x, hint.x);
+  EXPECT_EQ(with.steps[0].y, hint.y);
+  EXPECT_EQ(with.steps[0].side, Side::kLeft);
+  EXPECT_GT(with.steps[0].safety, 0.0);
+  EXPECT_TRUE(planner.CheckPlan(moved.stance, with.steps.data(), with.num_steps, moved.map).valid);
+  // A hint out of reach or off the stone is not taken: the answer is as without one.
+  Footstep far = hint;
+  far.x += 0.10;
+  PlanResult with_far;
+  EXPECT_EQ(planner.Replan(req, old.data(), 2, moved.map, &with_far, -1, &far), without.status);
+  Footstep nan = hint;
+  nan.x = std::nan("");
+  EXPECT_EQ(planner.Replan(req, old.data(), 2, moved.map, &with_far, -1, &nan), without.status);
 }
 
 TEST(Replanning, ReplanFromAValidStepReplansIt) {

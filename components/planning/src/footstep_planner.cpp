@@ -221,7 +221,7 @@ void FootstepPlanner::RefinePath(const Footstep& root, Footstep* steps, int n, c
 
 int FootstepPlanner::GrowAndSelect(const Footstep& root, int steps_wanted, const Direction& dir,
                                    std::uint64_t seed, const terrain::SteppableGeometry& map,
-                                   PlanResult* out) {
+                                   PlanResult* out, const Footstep* hint) {
   tree_.Reset(root, steps_wanted);  // Algorithm 1, line 1
   rng_.Seed(seed);
   adjusted_ = 0;
@@ -229,6 +229,20 @@ int FootstepPlanner::GrowAndSelect(const Footstep& root, int steps_wanted, const
   int samples = 0, valid = 0;
   int best_depth = 0, last_gain = 0;
   double best_j = 0.0;
+  if (hint != nullptr && steps_wanted > 0) {
+    // A known candidate (the old landing carried with its stone): in T from the start, so
+    // the sampling grows paths from it too. Not a sample: the counts stay the draws'.
+    Footstep q = *hint;
+    q.side = root.side == Side::kLeft ? Side::kRight : Side::kLeft;
+    const Heading h_root = tree_.node(0).heading, h_q = Heading::Of(q.yaw);
+    if (region_.Contains(root, h_root, q) && validity_.Test(&q, h_q, root, h_root, map) == Validity::kValid) {
+      q.safety = safety_.Score(q, h_q, map);
+      const int id = tree_.Insert(0, q, h_q, std::abs(WrapAngle(q.yaw - dir.heading)), ForwardTerm(root, q, dir));
+      tree_.node(id).objective = Objective(tree_.node(id));
+      best_depth = 1;
+      best_j = tree_.node(id).objective;
+    }
+  }
   // Algorithm 1, line 2: the termination condition (sample budget, tree capacity, time).
   for (; samples < options_.max_samples && !tree_.full(); ++samples) {
     if ((samples & 15) == 15 && NowUs() - t0 > options_.time_budget_us) {
@@ -415,6 +429,42 @@ double FootstepPlanner::Overhang(const Footstep& step, const terrain::SteppableG
   return half_w;
 }
 
+SupportReach FootstepPlanner::Reach(const Footstep& step, const terrain::SteppableGeometry& map) const {
+  // Rays from the sole's centre along its axes, in 5 mm steps (half a 1 cm cell), carried
+  // as in Overhang: steppable, at the planned height, any region.
+  SupportReach r;
+  const terrain::TerrainGrid& grid = map.grid;
+  const GridLookup lookup(grid);
+  const double tol = options_.replan_height_tolerance;
+  auto carried = [&](double x, double y, bool* outside) {
+    const int i = lookup.Index(x, y);
+    *outside = i < 0;
+    if (i < 0) return false;
+    const std::size_t idx = static_cast<std::size_t>(i);
+    const float z = grid.surface_z[idx];
+    return grid.region[idx] != terrain::TerrainGrid::kNoRegion && std::isfinite(z) &&
+           std::abs(static_cast<double>(z) - step.z) <= tol;
+  };
+  bool outside = false;
+  if (!carried(step.x, step.y, &outside)) return r;  // nothing under the centre: no evidence
+  const Heading h = Heading::Of(step.yaw);
+  const double ux[4] = {h.c, -h.c, -h.s, h.s}, uy[4] = {h.s, -h.s, h.c, -h.c};
+  constexpr double kStep = 0.005;
+  const int n = static_cast<int>(std::floor(SupportReach::kMaxReach / kStep + 1e-9));
+  for (int k = 0; k < 4; ++k) {
+    for (int j = 1; j <= n; ++j) {
+      const double d = j * kStep;
+      if (carried(step.x + d * ux[k], step.y + d * uy[k], &outside)) continue;
+      if (!outside) {
+        r.m[static_cast<std::size_t>(k)] = d;
+        r.seen[static_cast<std::size_t>(k)] = true;
+      }
+      break;
+    }
+  }
+  return r;
+}
+
 void FootstepPlanner::AssessPlan(const Footstep& stance, const Footstep* steps, int n,
                                  const terrain::SteppableGeometry& map, PlanAssessment* out) const {
   out->n = std::clamp(n, 0, kMaxPlanSteps);
@@ -426,6 +476,7 @@ void FootstepPlanner::AssessPlan(const Footstep& stance, const Footstep* steps, 
     a.why = CheckStep(*prev, steps[i], map, &q);
     if (a.why != Validity::kValid && out->first_invalid < 0) out->first_invalid = i;
     a.overhang_m = Overhang(steps[i], map);
+    a.reach = Reach(steps[i], map);
     // Eq. 2 on the region the new map has under the sole centre (the step's own when valid).
     if (a.why != Validity::kValid) {
       const int c = GridLookup(map.grid).Index(q.x, q.y);
@@ -438,7 +489,7 @@ void FootstepPlanner::AssessPlan(const Footstep& stance, const Footstep* steps, 
 
 PlanStatus FootstepPlanner::Replan(const PlanRequest& request, const Footstep* previous, int n,
                                    const terrain::SteppableGeometry& map, PlanResult* out,
-                                   int replan_from) {
+                                   int replan_from, const Footstep* landing_hint) {
   const double t0 = NowUs();
   ResetResult(out);
   if (!ValidateRequest(request, map, out->reason.data(), out->reason.size())) {
@@ -479,14 +530,21 @@ PlanStatus FootstepPlanner::Replan(const PlanRequest& request, const Footstep* p
   out->first_invalid = check.valid ? n : check.first_invalid;
   const std::uint64_t seed = request.seed != 0 ? request.seed : options_.seed;
   const Direction dir = CommandDirection(request);
+  // The hint is a candidate for the first replanned step, step `kept`: from the last kept
+  // step, or from the stance foot when nothing is kept (then also in the fallback below).
+  const Footstep* hint = landing_hint != nullptr && Finite(landing_hint->x) && Finite(landing_hint->y) &&
+                                 Finite(landing_hint->z) && Finite(landing_hint->yaw)
+                             ? landing_hint
+                             : nullptr;
   if (kept > 0 && kept < wanted) {
-    GrowAndSelect(out->steps[static_cast<std::size_t>(kept - 1)], wanted - kept, dir, seed, map, out);
+    GrowAndSelect(out->steps[static_cast<std::size_t>(kept - 1)], wanted - kept, dir, seed, map, out, hint);
   }
   if (out->num_steps < std::max(options_.min_steps, std::min(wanted, kept + 1))) {
     // Keeping the valid steps did not lead anywhere: replan everything from the stance foot.
+    const bool hint_is_landing = kept == 0;
     out->num_steps = 0;
     out->kept_steps = 0;
-    GrowAndSelect(request.stance, wanted, dir, seed, map, out);
+    GrowAndSelect(request.stance, wanted, dir, seed, map, out, hint_is_landing ? hint : nullptr);
   }
   if (out->num_steps < options_.min_steps) {
     const Validity most = MostRejections(*out);

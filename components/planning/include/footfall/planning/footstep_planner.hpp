@@ -105,8 +105,14 @@ class FootstepPlanner {
   /// says which step failed. Request validation as in Plan.
   /// `replan_from` >= 0 replans from that step even if it is still valid (the ReplanPolicy's
   /// score drop): the steps before min(replan_from, first invalid) are kept.
+  /// `landing_hint`, when given, is a candidate for the first replanned step (the old
+  /// landing carried along with its stone, ReplanDecision::shift): it is put into the tree
+  /// before the sampling when it is reachable and valid, so a revision exists on the first
+  /// map that shows the moved stone even when the samples miss the sliver of the stone
+  /// within reach (paper Sec. V, Algorithm 1 line 1 with a second known node; Sec. VII-B).
   PlanStatus Replan(const PlanRequest& request, const Footstep* previous, int n,
-                    const terrain::SteppableGeometry& map, PlanResult* out, int replan_from = -1);
+                    const terrain::SteppableGeometry& map, PlanResult* out, int replan_from = -1,
+                    const Footstep* landing_hint = nullptr);
 
   /// Validates a request against a map (the checks listed at Plan). Returns true when it is
   /// acceptable; otherwise writes the reason into `reason` (NUL-terminated, truncated).
@@ -130,8 +136,11 @@ class FootstepPlanner {
   Direction CommandDirection(const PlanRequest& request) const;
   /// Grows T from `root` and writes the best path into out (steps appended after
   /// `out->num_steps` existing ones). Returns the number of steps added.
+  /// `hint`, when not null, is inserted as a child of the root before sampling if it is
+  /// reachable from the root and passes ValidityTest.
   int GrowAndSelect(const Footstep& root, int steps_wanted, const Direction& dir,
-                    std::uint64_t seed, const terrain::SteppableGeometry& map, PlanResult* out);
+                    std::uint64_t seed, const terrain::SteppableGeometry& map, PlanResult* out,
+                    const Footstep* hint = nullptr);
   double Objective(const FootstepTree::Node& n) const;
   /// J's terms of one step landing from `support` (safety, forward, yaw), as in the tree.
   double StepTerm(const Footstep& support, const Footstep& step, const Direction& d) const;
@@ -145,6 +154,8 @@ class FootstepPlanner {
                      const terrain::SteppableGeometry& map, Footstep* tested) const;
   /// PlanAssessment::overhang_m of one step.
   double Overhang(const Footstep& step, const terrain::SteppableGeometry& map) const;
+  /// PlanAssessment's SupportReach of one step.
+  SupportReach Reach(const Footstep& step, const terrain::SteppableGeometry& map) const;
 
   PlannerOptions options_;
   TestPoints points_;

@@ -11,6 +11,22 @@
 
 namespace footfall::planning {
 
+/// How far the ground carrying a planned sole reaches from the sole's centre along the
+/// sole's own axes, m: index 0 toward the toe (+x), 1 the heel (-x), 2 the left (+y), 3 the
+/// right (-y). A ray is marched in 5 mm steps; a point is carried as for the overhang (any
+/// steppable cell within replan_height_tolerance of the planned z, region ids ignored). The
+/// reach is the distance to the first point not carried. `seen` is false when the ray left
+/// the map's grid or went kMaxReach without an edge, or the centre itself is not carried:
+/// no evidence. Comparing two maps' reaches tells a stone that moved under a planned sole
+/// (the heel side shrinks by what the toe side grows) from the mapper's flicker (one edge a
+/// cell nearer) while the sole is still valid on it (paper Sec. VII-B: the stone is pulled
+/// during the swing; detecting the change early leaves the swing time to follow it).
+struct SupportReach {
+  static constexpr double kMaxReach = 0.4;  ///< m, longest ray (beyond a 0.3 m stone)
+  std::array<double, 4> m{};
+  std::array<bool, 4> seen{};
+};
+
 /// One planned step on the new map.
 struct StepAssessment {
   /// CheckPlan's test of this step from its planned predecessor (the stance foot for step
@@ -27,6 +43,8 @@ struct StepAssessment {
   double overhang_m = 0.0;
   /// This step's Eq. 2 term on the new map (on the region under its centre), in [0, 1].
   double safety = 0.0;
+  /// The ground's reach from the sole's centre on this map (SupportReach).
+  SupportReach reach{};
   bool valid() const { return why == Validity::kValid; }
 };
 
