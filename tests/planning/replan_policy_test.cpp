@@ -68,6 +68,116 @@ TEST(ReplanPolicy, DefaultsAreTheDocumentedOnes) {
   EXPECT_EQ(o.later_invalid_maps, 5);
   EXPECT_EQ(o.min_revision_lead_s, 0.2);
   EXPECT_EQ(o.replan_window_s, 1.5);
+  EXPECT_EQ(o.landing_moved_m, 0.02);
+}
+
+// Every step valid, with the ground's reach from the sole centre (toe, heel, left, right).
+PlanAssessment Reaching(double toe, double heel, double left = 0.14, double right = 0.14) {
+  PlanAssessment a = AllGood();
+  for (int i = 0; i < 4; ++i) {
+    a.steps[i].reach.m = {toe, heel, left, right};
+    a.steps[i].reach.seen = {true, true, true, true};
+  }
+  return a;
+}
+
+ReplanPolicy StartedWithReference(const ReplanPolicyOptions& o = {}) {
+  ReplanPolicy p(o);
+  const PlanAssessment planned = Reaching(0.15, 0.15);
+  p.Start(FourSteps(), &planned);
+  return p;
+}
+
+TEST(ReplanPolicy, ALandingWhoseGroundMovedIsRevisedWhileStillValid) {
+  // The stone under the landing pulled toward the toe (Sec. VII-B): 1.5 cm on one map (below
+  // landing_moved_m), then 3 cm, the sole still valid on it: revised on that map, the shift
+  // given in the sole's frame for the revision to follow the stone.
+  ReplanPolicy p = StartedWithReference();
+  EXPECT_EQ(p.Decide(1.0, Reaching(0.15, 0.15)).action, ReplanAction::kKeep);
+  EXPECT_EQ(p.Decide(1.0 + kFrame, Reaching(0.165, 0.135)).action, ReplanAction::kKeep);
+  const ReplanDecision d = p.Decide(1.0 + 2 * kFrame, Reaching(0.18, 0.12));
+  EXPECT_EQ(d.action, ReplanAction::kRevise);
+  EXPECT_EQ(d.reason, ReplanReason::kLandingMoved);
+  EXPECT_EQ(d.replan_from, 0);
+  EXPECT_EQ(d.why, Validity::kValid);
+  ASSERT_TRUE(d.shift_known);
+  EXPECT_NEAR(d.shift_x, 0.03, 1e-12);
+  EXPECT_EQ(d.shift_y, 0.0);
+  // Sideways (toward the sole's right): the same along y.
+  ReplanPolicy q = StartedWithReference();
+  const ReplanDecision e = q.Decide(1.0, Reaching(0.15, 0.15, 0.115, 0.165));
+  EXPECT_EQ(e.reason, ReplanReason::kLandingMoved);
+  EXPECT_EQ(e.shift_x, 0.0);
+  EXPECT_NEAR(e.shift_y, -0.025, 1e-12);
+  // Within min_revision_lead_s of the touchdown (1.5 s) the landing is held.
+  ReplanPolicy r = StartedWithReference();
+  const ReplanDecision late = r.Decide(1.5 - 0.1, Reaching(0.18, 0.12));
+  EXPECT_EQ(late.action, ReplanAction::kKeep);
+  EXPECT_TRUE(late.held_by_lead);
+  EXPECT_EQ(late.held_reason, ReplanReason::kLandingMoved);
+}
+
+TEST(ReplanPolicy, OneSidedOrUnseenReachChangesAreNoMove) {
+  // The mapper's flicker moves one edge (a cell or a few), cuts the stone (both sides
+  // shrink), merges it with a neighbour (one side grows) or loses an edge from view: none is
+  // a stone moving, on any number of maps.
+  ReplanPolicy p = StartedWithReference();
+  PlanAssessment unseen = Reaching(0.20, 0.10);
+  unseen.steps[0].reach.seen[0] = false;
+  const std::vector<PlanAssessment> maps = {Reaching(0.20, 0.15), Reaching(0.15, 0.10), Reaching(0.12, 0.12),
+                                            Reaching(0.30, 0.15), Reaching(0.15, 0.15, 0.10, 0.14), unseen};
+  double t = 1.0;
+  for (int k = 0; k < 12; ++k, t += kFrame) {
+    const ReplanDecision d = p.Decide(t, maps[static_cast<std::size_t>(k) % maps.size()]);
+    EXPECT_EQ(d.action, ReplanAction::kKeep) << "map " << k << ": " << ToString(d.reason);
+  }
+  // landing_moved_m = 0: a real move is not a reason either.
+  ReplanPolicyOptions off;
+  off.landing_moved_m = 0.0;
+  ReplanPolicy q = StartedWithReference(off);
+  EXPECT_EQ(q.Decide(1.0, Reaching(0.20, 0.10)).action, ReplanAction::kKeep);
+}
+
+TEST(ReplanPolicy, ARevisionIsTheNewReferenceOfTheReaches) {
+  ReplanPolicy p = StartedWithReference();
+  ASSERT_EQ(p.Decide(1.0, Reaching(0.18, 0.12)).action, ReplanAction::kRevise);
+  // The revision followed the stone; on the revision's map the new landing has its own
+  // reaches: the same map again is no move, a further 3 cm is.
+  const PlanAssessment at_revision = Reaching(0.16, 0.14);
+  p.Revised(p.plan().steps.data(), p.plan().n, &at_revision);
+  EXPECT_EQ(p.Decide(1.0 + kFrame, Reaching(0.16, 0.14)).action, ReplanAction::kKeep);
+  const ReplanDecision d = p.Decide(1.0 + 2 * kFrame, Reaching(0.19, 0.11));
+  EXPECT_EQ(d.reason, ReplanReason::kLandingMoved);
+  EXPECT_NEAR(d.shift_x, 0.03, 1e-12);
+  // Without a reference the first map Decide sees is it: its reaches are no move.
+  ReplanPolicy q = Started();
+  EXPECT_EQ(q.Decide(1.0, Reaching(0.18, 0.12)).action, ReplanAction::kKeep);
+  EXPECT_EQ(q.Decide(1.0 + kFrame, Reaching(0.21, 0.09)).reason, ReplanReason::kLandingMoved);
+}
+
+TEST(ReplanPolicy, AClearlyInvalidLandingCarriesTheShiftItsReachesShow) {
+  // The heel already over the gap: revised as clearly invalid, and the shift is known for
+  // the revision's candidate (the old landing carried with the stone).
+  ReplanPolicy p = StartedWithReference();
+  PlanAssessment a = Reaching(0.20, 0.10);
+  a.steps[0].why = Validity::kOffTerrain;
+  a.steps[0].overhang_m = 0.01;
+  const ReplanDecision d = p.Decide(1.0, a);
+  EXPECT_EQ(d.reason, ReplanReason::kLandingClearlyInvalid);
+  ASSERT_TRUE(d.shift_known);
+  EXPECT_NEAR(d.shift_x, 0.05, 1e-12);
+  // SupportShift itself: opposite changes give their mean, anything else nothing.
+  SupportReach before, now;
+  before.m = {0.15, 0.15, 0.14, 0.14};
+  before.seen = {true, true, true, true};
+  now = before;
+  now.m = {0.19, 0.12, 0.14, 0.14};
+  double sx = 1.0, sy = 1.0;
+  EXPECT_TRUE(SupportShift(before, now, 0.02, &sx, &sy));
+  EXPECT_NEAR(sx, 0.035, 1e-12);
+  EXPECT_EQ(sy, 0.0);
+  EXPECT_FALSE(SupportShift(before, now, 0.035, &sx, &sy));  // the heel moved 3 cm only
+  EXPECT_EQ(sx, 0.0);
 }
 
 TEST(ReplanPolicy, AOneFrameFlickerIsAbsorbed) {
@@ -271,6 +381,9 @@ TEST(ReplanPolicy, OptionsOutOfRangeThrowNamingTheField) {
   o = {};
   o.later_invalid_maps = 11;
   expect_throw(o, "later_invalid_maps");
+  o = {};
+  o.landing_moved_m = 0.3;
+  expect_throw(o, "landing_moved_m");
   o = {};
   o.min_revision_lead_s = -0.1;
   expect_throw(o, "min_revision_lead_s");

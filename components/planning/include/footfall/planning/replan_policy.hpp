@@ -15,6 +15,13 @@
 //    ground that could carry it by more than clear_overhang_m (the stone moved away, is
 //    gone, or lowered; PlanAssessment::overhang_m), or on the `invalid_maps`-th
 //    consecutive map on which it is invalid at all (a one-frame flicker is absorbed);
+//  - the next landing is revised on the first map on which the ground under it has moved
+//    by more than landing_moved_m while it may still be valid: the reach of its ground
+//    from the sole's centre (SupportReach) shrinks on one side of the sole by what it grows
+//    on the opposite side, against the map the landing was planned on. A stone being pulled
+//    is seen a frame or two before the sole hangs off it (Sec. VII-B: the swing is
+//    regenerated within 0.12 s of the change), and the revision can follow the stone
+//    (ReplanDecision::shift_x, shift_y) while it is still within reach;
 //  - the next landing is also revised when its Eq. 2 term has been more than `score_drop`
 //    below its value at planning time on `score_drop_maps` consecutive maps (the stone is
 //    moving, the foot will be near an edge);
@@ -32,6 +39,7 @@
 // times are arguments, so every decision is deterministic and tested without the runtime.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 
@@ -52,6 +60,10 @@ struct ReplanPolicyOptions {
   /// revised on the first such map (overhangs come in 5 mm steps; 0: any overhang; 0.06,
   /// half the default sole width: only a sole with nothing at all under its centre).
   double clear_overhang_m = 0.0;
+  /// m, the ground under the next landing moved by more than this on one map (the reach
+  /// shrinking on one side of the sole and growing on the other, each by more than this):
+  /// revised on that map. 0 = never (only invalidity and score drops revise).
+  double landing_moved_m = 0.02;
   /// Drop of the next landing's Eq. 2 term below its value at planning time that counts
   /// (the term is in [0, 1]; 1 = never).
   double score_drop = 0.25;
@@ -74,6 +86,8 @@ void VisitReplanPolicyOptions(ReplanPolicyOptions* o, F&& f) {
   f("invalid_maps", o->invalid_maps, 1, 10, "consecutive maps with the next landing invalid before a revision");
   f("clear_overhang_m", o->clear_overhang_m, 0.0, 0.06,
     "an invalid landing overhanging its ground by more than this is revised on the first map, m");
+  f("landing_moved_m", o->landing_moved_m, 0.0, 0.2,
+    "the ground under the landing moved by more than this (reach shrinking on one side, growing on the other): revised, m (0 = never)");
   f("score_drop", o->score_drop, 0.01, 1.0, "drop of the landing's Eq. 2 term below its planned value that counts");
   f("score_drop_maps", o->score_drop_maps, 1, 10, "consecutive maps with the score drop before a revision");
   f("later_invalid_maps", o->later_invalid_maps, 0, 10,
@@ -102,6 +116,7 @@ enum class ReplanReason : std::uint8_t {
   kLandingInvalid,         ///< next landing invalid on invalid_maps consecutive maps
   kScoreDrop,              ///< next landing's score down by > score_drop, score_drop_maps maps
   kLaterStepInvalid,       ///< a later step clearly invalid on later_invalid_maps maps
+  kLandingMoved,           ///< the ground under the next landing moved by > landing_moved_m
 };
 const char* ToString(ReplanReason r);
 
@@ -123,7 +138,19 @@ struct ReplanDecision {
   /// min_revision_lead_s: it is kept. A later step may still be revised (action kRevise).
   bool held_by_lead = false;
   ReplanReason held_reason = ReplanReason::kNone;
+  /// kRevise: how far the ground under step replan_from moved since it was planned, in that
+  /// sole's own frame (x toward the toe, y to its left), m, when the reaches show it
+  /// (shift_known); the old step carried by it is a candidate for the revision.
+  bool shift_known = false;
+  double shift_x = 0.0, shift_y = 0.0;
 };
+
+/// The ground's shift under a sole between two maps' reaches (`before`, `now`), in the
+/// sole's frame: along each axis whose two opposite rays are seen on both maps and change by
+/// more than `min_m` in opposite senses (one side shrinks, the other grows), the mean of the
+/// two changes; 0 along an axis without such evidence. Returns whether any axis has it.
+bool SupportShift(const SupportReach& before, const SupportReach& now, double min_m, double* shift_x,
+                  double* shift_y);
 
 class ReplanPolicy {
  public:
@@ -131,7 +158,9 @@ class ReplanPolicy {
   explicit ReplanPolicy(const ReplanPolicyOptions& options = {});
 
   /// A new plan is walked (the answer to a request): forget the old one and its counts.
-  void Start(const WalkedPlan& plan);
+  /// `reference`: the plan's assessment on the map it was planned on, whose reaches the
+  /// later maps' are compared with (landing_moved_m); null: the first map Decide sees.
+  void Start(const WalkedPlan& plan, const PlanAssessment* reference = nullptr);
   /// No plan is walked any more (a failed revision, a refused request).
   void Stop() { active_ = false; }
   bool active() const { return active_; }
@@ -145,7 +174,8 @@ class ReplanPolicy {
 
   /// The revision sent: `steps_world[0..n)` replace the plan's steps (the kept ones
   /// included, their safety re-scored on the map), the evidence counts restart.
-  void Revised(const Footstep* steps_world, int n);
+  /// `reference`: the revised plan's assessment on the map of the revision (as for Start).
+  void Revised(const Footstep* steps_world, int n, const PlanAssessment* reference = nullptr);
   /// A score-drop revision found no better landing on this map: the steps from `from` on
   /// take their current scores as the new reference, so the same drop does not ask again.
   void Rebaseline(int from, const PlanAssessment& a);
@@ -153,6 +183,9 @@ class ReplanPolicy {
   /// When step i touches down, s.
   double TouchdownTime(int i) const { return plan_.first_touchdown_s + i * plan_.step_period_s; }
   const ReplanPolicyOptions& options() const { return options_; }
+  /// The reaches step i's later maps are compared with (empty before the first map when
+  /// Start had no reference).
+  const SupportReach& reference(int i) const { return reference_[static_cast<std::size_t>(std::clamp(i, 0, kMaxPlanSteps - 1))]; }
 
  private:
   ReplanPolicyOptions options_;
@@ -161,6 +194,9 @@ class ReplanPolicy {
   std::array<int, kMaxPlanSteps> invalid_count_{};     ///< consecutive invalid maps, per step
   std::array<int, kMaxPlanSteps> low_score_count_{};   ///< consecutive maps with the drop
   std::array<int, kMaxPlanSteps> clear_count_{};       ///< consecutive clearly invalid maps
+  std::array<SupportReach, kMaxPlanSteps> reference_{};  ///< reaches on the planning map
+  bool has_reference_ = false;
+  void SetReference(const PlanAssessment* reference);
 };
 
 }  // namespace footfall::planning
