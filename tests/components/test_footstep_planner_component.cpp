@@ -334,6 +334,40 @@ TEST_F(FootstepPlannerComponentTest, OneFrameInvalidMapIsAbsorbedAMovedStoneIsRe
   }
 }
 
+// The paper's rope (Sec. VII-B) caught early: the landing stone pulled 3 cm, the sole still
+// valid on it. The ground's reach under the sole shrinks at the heel by what it grows at the
+// toe, so the landing is revised on that map (before, only once the heel hung over the gap,
+// a frame or two later), and the new landing stands on the stone where it now is.
+TEST_F(FootstepPlannerComponentTest, ALandingStoneMovingUnderAStillValidSoleIsRevisedOnThatMap) {
+  SendMap(StonesMap(1.0));
+  const auto* p = Ask(Request(1.0, 16));
+  ASSERT_NE(p, nullptr);
+  ASSERT_EQ(p->status(), kOk) << p->reason();
+  const double landing_x = p->steps()[0].pose().position().x();
+  const double shift = 0.03;
+  ASSERT_GE(landing_x - 0.11, 0.15 + shift + 0.01) << "the sole would not be valid on the moved stone";
+  plans_->clear();
+  g_.AdvanceTo(1.0 + 1.0 / 30);
+  SendMap(StonesMap(1.0 + 1.0 / 30));  // unchanged: nothing to revise
+  EXPECT_TRUE(plans_->empty()) << log_->All();
+  g_.AdvanceTo(1.0 + 2.0 / 30);
+  SendMap(StonesMap(1.0 + 2.0 / 30, shift));
+  ASSERT_EQ(plans_->size(), 1u) << "no revision for a landing stone moving under the sole\n" << log_->All();
+  const auto& rev = plans_->back();
+  EXPECT_TRUE(rev.unsolicited());
+  EXPECT_EQ(rev.request_seq(), 16u);
+  ASSERT_EQ(rev.status(), kOk) << rev.reason();
+  EXPECT_TRUE(log_->Contains("ground under the landing moved")) << log_->All();
+  const double x = rev.steps()[0].pose().position().x();
+  EXPECT_GE(x - 0.11, 0.15 + shift) << "landing at x " << x;
+  EXPECT_LE(x + 0.11, 0.55 + shift) << "landing at x " << x;
+  // The same map again: the revision's own map is the reference now, nothing moved since.
+  plans_->clear();
+  g_.AdvanceTo(1.0 + 3.0 / 30);
+  SendMap(StonesMap(1.0 + 3.0 / 30, shift));
+  EXPECT_TRUE(plans_->empty()) << log_->All();
+}
+
 TEST_F(FootstepPlannerComponentTest, RequestBeforeAnyMapIsRejected) {
   ExpectRejected(Request(1.0, 1), "no terrain map yet");
 }

@@ -18,6 +18,7 @@
 
 #include "footfall/mapping/pose_interpolation.hpp"
 #include "footfall/msg_conversion/geometry.hpp"
+#include "footfall/planning/foot_frame.hpp"
 #include "footfall/planning/footstep_planner.hpp"
 #include "footfall/planning/replan_policy.hpp"
 #include "footfall/runtime/component_registry.hpp"
@@ -164,10 +165,12 @@ class FootstepPlannerComponent : public runtime::Component {
   // ones it held back).
   ~FootstepPlannerComponent() override {
     logger()->info(
-        "{} revisions sent (landing clearly invalid {}, landing invalid on consecutive maps {}, score drop {}, later step {}); "
+        "{} revisions sent (landing clearly invalid {}, landing invalid on consecutive maps {}, score drop {}, later step {}, "
+        "ground under the landing moved {}); "
         "held back: {} maps with the landing due but within min_revision_lead_s of touchdown, {} score drops without a safer landing, {} with no plan on their map; "
         "{} VIO poses in a foreign frame",
         revisions_, revisions_by_reason_[1], revisions_by_reason_[2], revisions_by_reason_[3], revisions_by_reason_[4],
+        revisions_by_reason_[5],
         held_by_lead_, score_drop_kept_, failed_replans_, foreign_frame_poses_);
   }
 
@@ -266,7 +269,9 @@ class FootstepPlannerComponent : public runtime::Component {
     // first step then lands after a double and a single support.
     const double ttd = std::isfinite(r.time_to_touchdown_s()) ? r.time_to_touchdown_s() : 0.0;
     w.first_touchdown_s = t_req + (ttd > 0.0 ? ttd : w.step_period_s);
-    policy_->Start(w);
+    // The plan on its own map: the reaches a moved stone is measured against.
+    planner_->AssessPlan(req.stance, result.steps.data(), result.num_steps, map_, &assessment_);
+    policy_->Start(w, &assessment_);
   }
 
   Footstep ToWorld(const Footstep& map_step) const {
@@ -303,7 +308,28 @@ class FootstepPlannerComponent : public runtime::Component {
     req.command_vy = v.y();
     req.time_s = t;
     req.max_steps = wanted;
-    planner_->Replan(req, steps.data() + f, w.n - f, map_, &replanned_, 0);
+    // The old step carried along with its ground, when the map shows how far it moved: a
+    // candidate the revision can take even if the samples miss it.
+    Footstep hint = steps[f];
+    if (d.shift_known) {
+      const double c = std::cos(hint.yaw), s = std::sin(hint.yaw);
+      hint.x += c * d.shift_x - s * d.shift_y;
+      hint.y += s * d.shift_x + c * d.shift_y;
+    }
+    planner_->Replan(req, steps.data() + f, w.n - f, map_, &replanned_, 0, d.shift_known ? &hint : nullptr);
+    if (logger()->should_log(spdlog::level::debug)) {
+      const Footstep& from = f == 0 ? w.stance : w.steps[f - 1];
+      const Footstep rel = InFrameOf(req.stance, steps[f]);
+      logger()->debug("replan t {:.3f} plan {} step {} ({}): from ({:.3f}, {:.3f}, {:.3f}) world, old step ({:.3f}, {:.3f}, {:.3f}) "
+                      "world, ({:+.3f}, {:+.3f}) from its support, ground shift {}; {}{}",
+                      t, active_.seq, f, ToString(d.reason), from.x, from.y, from.yaw, w.steps[f].x, w.steps[f].y, w.steps[f].yaw,
+                      rel.x, rel.y, d.shift_known ? fmt::format("({:+.3f}, {:+.3f}) in its sole frame", d.shift_x, d.shift_y) : "unknown",
+                      ToString(replanned_.status),
+                      replanned_.status == PlanStatus::kOk
+                          ? fmt::format(", new step ({:+.3f}, {:+.3f}) from its support",
+                                        InFrameOf(req.stance, replanned_.steps[0]).x, InFrameOf(req.stance, replanned_.steps[0]).y)
+                          : "");
+    }
     if (replanned_.status == PlanStatus::kOk && d.reason == ReplanReason::kScoreDrop &&
         replanned_.steps[0].safety <= assessment_.steps[f].safety) {
       // The drop is real but this map offers no safer landing: keep walking, and measure
@@ -341,7 +367,9 @@ class FootstepPlannerComponent : public runtime::Component {
     std::array<Footstep, kMaxPlanSteps> world{};
     for (int i = 0; i < f; ++i) world[i] = w.steps[i];  // unchanged, with their planned scores
     for (int i = f; i < revised_.num_steps; ++i) world[i] = ToWorld(revised_.steps[i]);
-    policy_->Revised(world.data(), revised_.num_steps);
+    // The revised plan on this map: the reaches later moves are measured against.
+    planner_->AssessPlan(stance, revised_.steps.data(), revised_.num_steps, map_, &assessment_);
+    policy_->Revised(world.data(), revised_.num_steps, &assessment_);
   }
 
   // One line per map: what the new map says about each step of the walked plan.
@@ -349,8 +377,10 @@ class FootstepPlannerComponent : public runtime::Component {
     std::string per_step;
     for (int i = 0; i < assessment_.n; ++i) {
       const StepAssessment& s = assessment_.steps[i];
-      per_step += fmt::format(" | {}{} {} oh {:.3f} sc {:.3f}/{:.3f} td {:+.3f}", i, i == d.next_landing ? "*" : "",
-                              s.valid() ? "ok" : ToString(s.why), s.overhang_m, s.safety, w.steps[i].safety,
+      double mx = 0.0, my = 0.0;  // the ground's shift under the sole since planning (any size)
+      SupportShift(policy_->reference(i), s.reach, 0.0, &mx, &my);
+      per_step += fmt::format(" | {}{} {} oh {:.3f} sc {:.3f}/{:.3f} mv {:+.3f} {:+.3f} td {:+.3f}", i, i == d.next_landing ? "*" : "",
+                              s.valid() ? "ok" : ToString(s.why), s.overhang_m, s.safety, w.steps[i].safety, mx, my,
                               policy_->TouchdownTime(i) - t);
     }
     logger()->debug("assess t {:.3f} plan {} rev {} -> {}{}{}{}", t, active_.seq, active_.revision, ToString(d.action),
@@ -423,7 +453,7 @@ class FootstepPlannerComponent : public runtime::Component {
   std::uint64_t rejected_ = 0, revisions_ = 0, bad_poses_ = 0, foreign_frame_poses_ = 0;
   std::uint64_t held_by_lead_ = 0, score_drop_kept_ = 0;  // revisions the policy held back
   std::uint64_t failed_replans_ = 0;                      // revisions due but not possible on their map
-  std::array<std::uint64_t, 5> revisions_by_reason_{};    // by ReplanReason
+  std::array<std::uint64_t, 6> revisions_by_reason_{};    // by ReplanReason
   double newest_pose_ = -1e300;  // newest VIO stamp, s
   std::shared_ptr<const footfall::msg::FootstepRequest> pending_;  // waiting for the VIO
   std::shared_ptr<runtime::Publisher<footfall::msg::FootstepPlan>> plan_pub_;
