@@ -180,7 +180,11 @@ std::string ScenarioReportJson(const std::vector<ScenarioRunResult>& runs) {
                          {"mode", r.mode},
                          {"sim_time_s", r.sim_time_s},
                          {"wall_time_s", r.wall_time_s},
-                         {"zmp_rms_m", {std::sqrt(zx / n), std::sqrt(zy / n)}}});
+                         {"zmp_rms_m", {std::sqrt(zx / n), std::sqrt(zy / n)}},
+                         // Per trial, so variants can be compared seed by seed (simulated time).
+                         {"terrain_change_s", r.terrain_change_s},
+                         {"terrain_change_to_swing_ms", r.terrain_change_to_swing_ms},
+                         {"terrain_change_to_regenerated_swing_ms", r.terrain_change_to_retarget_ms}});
     if (!r.video_path.empty())
       j["runs"].back()["video"] = {{"file", std::filesystem::path(r.video_path).filename().string()},
                                    {"frames", r.video_frames},

@@ -72,6 +72,7 @@ class Observer : public fr::Component {
     std::lock_guard<std::mutex> lock(mutex_);
     event_time_ = t;
     retarget_event_time_ = t;
+    r_->terrain_change_s.push_back(t);
   }
 
   /// Free-running: the newest WorldState (verdict, truth), or null before the first.
@@ -90,6 +91,7 @@ class Observer : public fr::Component {
     if (world_msg_ && w->step_events() > world_msg_->step_events()) {
       event_time_ = mc::FromTimeMsg(w->header().stamp());
       retarget_event_time_ = event_time_;
+      r_->terrain_change_s.push_back(event_time_);
     }
     world_msg_ = w;
   }

@@ -100,6 +100,7 @@ struct ScenarioRunResult {
   /// Scripted terrain change to the controller's regenerated swing, simulated ms.
   std::vector<double> terrain_change_to_retarget_ms;
   std::vector<double> mapping_us, planning_us, footstep_update_ms, terrain_change_to_swing_ms;
+  std::vector<double> terrain_change_s;  ///< simulated time of each scripted terrain change
   std::vector<Touchdown> touchdowns;
   std::vector<PlannedStep> planned;
   TimeSeries series;
