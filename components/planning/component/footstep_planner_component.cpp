@@ -89,7 +89,7 @@ class FootstepPlannerComponent : public runtime::Component {
     swing_height_ = declare_parameter<double>("swing_height", 0.05, {"clearance over the higher foothold, m", 0.0, 0.3});
     pose_tolerance_s_ = declare_parameter<double>("pose_tolerance_s", 0.05, {"VIO pose this close to a stamp, s", 1e-3, 1.0});
     pose_ahead_s_ = declare_parameter<double>(
-        "pose_extrapolation_s", 0.012,
+        "pose_extrapolation_s", 0.0,
         {"a request at most this much newer than the newest VIO pose is answered at once, the pose carried forward at the "
          "VIO's velocity (0: wait for the VIO), s",
          0.0, 0.05});
@@ -138,7 +138,7 @@ class FootstepPlannerComponent : public runtime::Component {
           // stamp: interpolate it, never extrapolate from older samples. A request newer
           // than the VIO waits (at most pose_tolerance_s, checked when it is answered).
           const double stamp = mc::FromTimeMsg(r->header().stamp());
-          // Up to pose_extrapolation_s newer (12 ms by default), it is answered now (LookupAhead):
+          // Up to pose_extrapolation_s newer (0 by default), it is answered now (LookupAhead):
           // waiting for the next 200 Hz pose is most of the request-to-plan time (docs/planning.md).
           if (poses_.size() > 0 && newest_pose_ < stamp && stamp - newest_pose_ > pose_ahead_s_ &&
               stamp - newest_pose_ <= pose_tolerance_s_) {
