@@ -21,6 +21,7 @@ add_library(footfall_mapping STATIC
   src/pose_interpolation.cpp
   src/pose_jump_check.cpp
   src/region_splitter.cpp
+  src/step_edges.cpp
   src/terrain_grid_builder.cpp
   src/terrain_mapper.cpp
   src/voxel_downsampler.cpp)

@@ -11,6 +11,8 @@ footfall_add_gtest(NAME voxel_downsampler_test SOURCES voxel_downsampler_test.cp
   LIBS footfall_mapping LABELS mapping)
 footfall_add_gtest(NAME plane_segmenter_test SOURCES plane_segmenter_test.cpp
   LIBS footfall_mapping LABELS mapping)
+footfall_add_gtest(NAME step_edges_test SOURCES step_edges_test.cpp
+  LIBS footfall_mapping LABELS mapping)
 footfall_add_gtest(NAME mapper_options_test SOURCES mapper_options_test.cpp
   LIBS footfall_mapping LABELS mapping)
 footfall_add_gtest(NAME octree_builder_test SOURCES octree_builder_test.cpp

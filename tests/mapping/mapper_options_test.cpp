@@ -56,8 +56,8 @@ TEST(MapperOptions, VisitOptionsNamesEveryField) {
       if (names.back() == "voxel_size_m") field = 0.005;
     }
   });
-  EXPECT_EQ(names.size(), 29u);
-  EXPECT_EQ(doubles, 20);
+  EXPECT_EQ(names.size(), 30u);
+  EXPECT_EQ(doubles, 21);
   EXPECT_DOUBLE_EQ(o.voxel_size_m, 0.005);
   EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
   FloorPolicy p = FloorPolicy::kSteppable;

@@ -60,6 +60,13 @@ constexpr double kHeightTolM = 0.005;
 MapperOptions BenchOptions() {
   MapperOptions o;
   o.floor_policy = FloorPolicy::kForbidAtHeight;  // as bench_mapping's 1 cm rows
+  // The oracle compares the stages both backends have: native's cut at small steps
+  // (region_step_m, StepEdgeDetector) has no pcl counterpart (pcl's own step split, 5a,
+  // works at plane_distance_m), so it is off here. With it on (2026-12-22), 13 of the 73
+  // regions are more than 2 cm from pcl's outline and 5 more than the 4 cm bound (worst
+  // 7.3 cm), one area 29 % smaller: isolated stones 1.2 to 1.8 m out lose cells to false
+  // steps along their near edges (docs/mapping.md, What is weak).
+  o.region_step_m = 0.0;
   return o;
 }
 

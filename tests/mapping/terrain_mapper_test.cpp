@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <map>
 
 #include "footfall/mapping/octree_builder.hpp"
 #include "mapping_scenes.hpp"
@@ -532,6 +533,92 @@ TEST(TerrainMapper, SameSeedSameMap) {
   ASSERT_EQ(a.map.geometry.regions.size(), b.map.geometry.regions.size());
   EXPECT_EQ(a.map.geometry.grid.region, b.map.geometry.grid.region);
   EXPECT_EQ(a.map.octomap_data, b.map.octomap_data);
+}
+
+// The `touching` course family (docs/scenarios.md): two columns of tiles laid edge to edge,
+// joints staggered, every touching pair 1 to 2 cm apart in height; these are the first
+// tiles of course_touching_1 (world = levelled base frame, the robot at the origin).
+std::vector<sim::Box> TouchingTiles() {
+  auto tile = [](const std::string& name, double x, double y, double length, double top) {
+    return MakeBox(name, {x, y, 0.5 * top}, {length, 0.26, top});
+  };
+  return {Floor(0.0, true),
+          MakeBox("start", {-0.15, 0.0, 0.05}, {0.6, 0.7, 0.1}),
+          tile("l1", 0.328, 0.13, 0.356, 0.12), tile("r1", 0.3615, -0.13, 0.423, 0.11),
+          tile("l2", 0.664, 0.13, 0.316, 0.13), tile("r2", 0.788, -0.13, 0.43, 0.12),
+          tile("l3", 1.0305, 0.13, 0.417, 0.11), tile("r3", 1.225, -0.13, 0.444, 0.13),
+          tile("l4", 1.459, 0.13, 0.44, 0.12), tile("r4", 1.6645, -0.13, 0.435, 0.11)};
+}
+
+struct TouchingCheck {
+  int frames = 0;
+  int spanning = 0;     // regions with >= 20 cells on the interiors of two tiles
+  int tiles = 0;        // tile centres checked
+  int wrong_height = 0; // tile centres with no region or a surface more than 5 mm off the top
+};
+
+// Frames from the standing pose and 0.3 m on, four noise seeds each; only what lies within
+// 1.3 m ahead of the camera (the planner's next steps) is checked: no region on the
+// interiors of two tiles, and the surface at each tile's centre within 5 mm of its top.
+TouchingCheck CheckTouchingTiles(const MapperOptions& o) {
+  const std::vector<sim::Box> boxes = TouchingTiles();
+  TerrainMapper mapper(o);
+  TouchingCheck out;
+  for (double cam_x : {0.1, 0.4}) {
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      Shot shot;
+      Map(boxes, &mapper, &shot, seed, CameraPose(1.32, cam_x, 45.0));
+      ++out.frames;
+      const terrain::TerrainGrid& g = shot.map.geometry.grid;
+      std::map<int, std::map<std::size_t, int>> cover;  // region -> tile -> interior cells
+      for (int cy = 0; cy < g.height; ++cy)
+        for (int cx = 0; cx < g.width; ++cx) {
+          const int r = g.region[static_cast<std::size_t>(cy) * g.width + cx];
+          const Eigen::Vector2d c = g.CellCenter(cx, cy);
+          if (r < 0 || c.x() > cam_x + 1.3) continue;
+          for (std::size_t k = 1; k < boxes.size(); ++k) {
+            const Eigen::Vector3d bc = boxes[k].pose.translation();
+            if (std::abs(c.x() - bc.x()) < 0.5 * boxes[k].size.x() - 0.02 &&
+                std::abs(c.y() - bc.y()) < 0.5 * boxes[k].size.y() - 0.02)
+              ++cover[r][k];
+          }
+        }
+      for (const auto& [r, tiles] : cover) {
+        int n = 0;
+        for (const auto& [k, cells] : tiles) n += cells >= 20;
+        out.spanning += n >= 2;
+      }
+      for (std::size_t k = 2; k < boxes.size(); ++k) {
+        const Eigen::Vector3d bc = boxes[k].pose.translation();
+        // Tiles whose centre is ahead of the camera (one behind it is under the robot,
+        // at the image's edge) and whose far end is within 1.3 m.
+        if (bc.x() < cam_x || bc.x() + 0.5 * boxes[k].size.x() > cam_x + 1.3) continue;
+        ++out.tiles;
+        const terrain::TerrainGrid::Sample at = g.At(bc.x(), bc.y());
+        const double top = bc.z() + 0.5 * boxes[k].size.z();
+        if (!at.steppable || std::abs(at.z - top) > 0.005) ++out.wrong_height;
+      }
+    }
+  }
+  return out;
+}
+
+TEST(TerrainMapper, TouchingTilesAFewCentimetresApartAreSeparateRegions) {
+  // Before region_step_m, one 1.5 cm RANSAC plane held tiles 1 to 2 cm apart and its
+  // connected components (and the merge of agreeing pieces) made one region across the
+  // joints: every frame here had such a region, and the planner put soles across joints
+  // (75 of 138 touchdowns over the ten courses of seeds 1-10, docs/scenarios.md).
+  MapperOptions o;
+  o.floor_policy = FloorPolicy::kForbidLowest;
+  const TouchingCheck fixed = CheckTouchingTiles(o);
+  EXPECT_EQ(fixed.frames, 8);
+  EXPECT_EQ(fixed.spanning, 0) << "regions across a joint";
+  EXPECT_GT(fixed.tiles, 20);
+  EXPECT_EQ(fixed.wrong_height, 0) << "of " << fixed.tiles << " tile centres";
+  MapperOptions before = o;
+  before.region_step_m = 0.0;
+  const TouchingCheck old = CheckTouchingTiles(before);
+  EXPECT_GE(old.spanning, old.frames) << "the step cut no longer matters here: the test lost its point";
 }
 
 }  // namespace

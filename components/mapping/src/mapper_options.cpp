@@ -54,6 +54,8 @@ std::string MapperOptions::Validate() const {
     return Bad("plane_refinements", plane_refinements, "must be in [0, 20]");
   if (!(region_gap_close_m >= 0.0 && region_gap_close_m <= 0.2))
     return Bad("region_gap_close_m", region_gap_close_m, "must be in [0, 0.2] m");
+  if (!(region_step_m >= 0.0 && region_step_m <= plane_distance_m))
+    return Bad("region_step_m", region_step_m, "must be in [0, plane_distance_m] m");
   if (!(min_region_area_m2 >= 0.0) || !Finite(min_region_area_m2))
     return Bad("min_region_area_m2", min_region_area_m2, "must be >= 0");
   if (!(min_region_inradius_m >= 0.0) || !Finite(min_region_inradius_m))

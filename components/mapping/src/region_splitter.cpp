@@ -59,6 +59,7 @@ void RegionSplitter::Run(const VoxelCloud& cloud, const std::vector<PlaneSegment
     y0[l] = std::min(y0[l], cy);
     y1[l] = std::max(y1[l], cy);
   }
+  stats->step_cells = steps_.Run(cloud, label, o, &step_cells_);
   const int k = GapClosingKernelSize(o);
   if (k != kernel_size_) {
     kernel_ = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k));
@@ -85,10 +86,20 @@ void RegionSplitter::Run(const VoxelCloud& cloud, const std::vector<PlaneSegment
       MarkSampleFootprint(g, cloud.points.x[i], cloud.points.y[i], cloud.points.z[i], footprint, rx, ry,
                           &mask_);
     }
-    const cv::Mat* bin = &mask_;
+    cv::Mat* bin = &mask_;
     if (k > 1) {
       cv::morphologyEx(mask_, closed_, cv::MORPH_CLOSE, kernel_);
       bin = &closed_;
+    }
+    if (stats->step_cells > 0) {
+      // Surfaces a few centimetres apart that this plane holds together part at the step.
+      cv::Mat& m = *bin;
+      for (int r = 0; r < rh; ++r) {
+        std::uint8_t* row = m.ptr<std::uint8_t>(r);
+        const std::uint8_t* st = step_cells_.data() + static_cast<std::size_t>(ry + r) * g.width + rx;
+        for (int c = 0; c < rw; ++c)
+          if (st[c]) row[c] = 0;
+      }
     }
     const int ncomp = cv::connectedComponentsWithStats(*bin, labels_, comp_stats_, comp_centroids_,
                                                        8, CV_32S);

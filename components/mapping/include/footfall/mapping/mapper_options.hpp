@@ -61,6 +61,12 @@ struct MapperOptions {
   /// Gaps up to this wide inside one plane's cells are closed before connected components,
   /// m (far rows are sparser than one cell). 0 = no closing. Stones closer than this merge.
   double region_gap_close_m = 0.02;
+  /// Footfall (not in the paper): neighbouring cells whose measured top heights differ by
+  /// more than this, and by less than 2 plane_distance_m (what one plane can hold), are a
+  /// step: the cells beside it are taken out of every plane's mask before the connected
+  /// components, so surfaces that touch 1 to 3 cm apart in height become separate regions
+  /// (step_edges.hpp), m. 0 = off (components per plane alone). In [0, plane_distance_m].
+  double region_step_m = 0.005;
   /// Each voxel also marks the cells within half its pixel footprint (range / fx), so the
   /// edges of sparse far rows are not pulled in to the last sample's cell. Matters at
   /// 0.5 cm, where the far pixels are 6 to 8 mm apart.
@@ -120,6 +126,7 @@ void VisitOptions(MapperOptions* o, F&& f) {
   f("plane_refinements", o->plane_refinements);
   f("ransac_seed", o->ransac_seed);
   f("region_gap_close_m", o->region_gap_close_m);
+  f("region_step_m", o->region_step_m);
   f("splat_sample_footprint", o->splat_sample_footprint);
   f("min_region_area_m2", o->min_region_area_m2);
   f("min_region_inradius_m", o->min_region_inradius_m);

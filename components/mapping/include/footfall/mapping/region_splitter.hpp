@@ -12,6 +12,7 @@
 #include "footfall/mapping/mapper_options.hpp"
 #include "footfall/mapping/plane_segmenter.hpp"
 #include "footfall/mapping/point_set.hpp"
+#include "footfall/mapping/step_edges.hpp"
 
 namespace footfall::mapping {
 
@@ -29,6 +30,7 @@ struct RegionSplitStats {
   int too_small = 0;    ///< dropped: area < min_region_area_m2
   int too_tilted = 0;   ///< dropped: own plane tilted > max_region_tilt_deg (walls, sides)
   int merged = 0;       ///< pieces joined to a touching piece of another plane
+  int step_cells = 0;   ///< cells beside a small height step, taken out of every plane's mask
 };
 
 /// Where the samples came from: a voxel at range r from the camera stands for a patch about
@@ -56,8 +58,10 @@ class RegionSplitter {
   /// For each plane: its inlier cells on cloud.grid (each voxel marks the cells whose centres
   /// lie within half its footprint r / f, so sparse far rows keep their true extent rather
   /// than shrinking to the last sample's cell), gaps up to region_gap_close_m closed
-  /// (morphological closing), 8-connected components, each component refitted by least
-  /// squares on its voxels and kept if large and level enough.
+  /// (morphological closing), the cells beside a small height step removed
+  /// (StepEdgeDetector, region_step_m: one plane holds surfaces up to 2 plane_distance_m
+  /// apart), 8-connected components, each component refitted by least squares on its
+  /// voxels and kept if large and level enough.
   void Run(const VoxelCloud& cloud, const std::vector<PlaneSegment>& planes,
            const std::vector<std::int16_t>& label, const SampleFootprint& footprint,
            const MapperOptions& o, std::vector<RegionCandidate>* out, RegionSplitStats* stats);
@@ -82,6 +86,8 @@ class RegionSplitter {
   std::vector<std::uint64_t> mask_mem_, closed_mem_, labels_mem_;  // behind the three Mats
   std::vector<int> x0_, y0_, x1_, y1_;                              // plane bounding boxes
   std::vector<std::int32_t> slot_;
+  StepEdgeDetector steps_;
+  std::vector<std::uint8_t> step_cells_;  // per grid cell, 1 = beside a small step
   int kernel_size_ = -1;
 };
 
