@@ -9,6 +9,12 @@ namespace footfall::mapping {
 
 float StepEdgeDetector::Contrast(const GridGeometry& g, int x, int y, int dx, int dy, float band) const {
   const int w = g.width, hgt = g.height;
+  // Cheapest first: a block with too few lines measured at all cannot pass below either.
+  const std::vector<float>& levels = dx != 0 ? levels_x_ : levels_y_;
+  for (int side = 0; side < 2; ++side) {
+    const int wx = side == 0 ? x : x + depth_ * dx, wy = side == 0 ? y : y + depth_ * dy;
+    if (wx < w && wy < hgt && levels[static_cast<std::size_t>(wy) * w + wx] < min_levels_ - 0.5f) return 0.0f;
+  }
   // The height the link's blocks are compared around: the measured cell nearest the link
   // (far rows are sparser than the cells, and a region's outermost row is often filled by
   // the footprint splat or the gap closing, so the link's own cells may have none).
@@ -28,9 +34,11 @@ float StepEdgeDetector::Contrast(const GridGeometry& g, int x, int y, int dx, in
   if (!std::isfinite(ref)) return 0.0f;
   // Block A: cells a, a - d, ... (away from b); block B: b, b + d, ...; each
   // 2 half_ + 1 wide across the link direction. Only cells within `band` of ref
-  // count. Fast path: the block's sums from the integral images; when every cell of the
-  // block is provably within the band (|h_i - mean| <= sqrt(n var) for every i), those are
-  // the filtered sums exactly. Otherwise the block is summed cell by cell.
+  // count. Fast path: when the block's highest and lowest measured cells (sliding maximum
+  // and minimum over the block's shape) are within the band, every cell is, and the sums
+  // come from the integral images. Otherwise the block is summed cell by cell.
+  const std::vector<float>& hi = dx != 0 ? max_x_ : max_y_;
+  const std::vector<float>& lo = dx != 0 ? min_x_ : min_y_;
   double mean[2];
   for (int side = 0; side < 2; ++side) {
     // The block as a clipped rectangle [x0, x1] x [y0, y1].
@@ -48,22 +56,18 @@ float StepEdgeDetector::Contrast(const GridGeometry& g, int x, int y, int dx, in
     };
     const double n = rect(count_, x0, y0, x1, y1), sum = rect(sum_, x0, y0, x1, y1);
     if (n < kMinBlockCells - 0.5) return 0.0f;
-    const double m = sum / n;
-    const double spread = std::sqrt(std::max(0.0, rect(square_, x0, y0, x1, y1) - sum * m));  // sqrt(n var)
-    if (std::abs(m - ref) + spread < band) {
+    // The sliding windows end at the block's far corner (anchored there).
+    const int wx = side == 0 ? x : x + depth_ * dx, wy = side == 0 ? y : y + depth_ * dy;
+    const bool window = wx < w && wy < hgt;
+    const std::size_t wi = window ? static_cast<std::size_t>(wy) * w + wx : 0;
+    if (window && std::fabs(hi[wi] - ref) < band && std::fabs(lo[wi] - ref) < band) {
+      const double m = sum / n;
       // Every measured cell is on this surface; it must reach half the block's depth.
-      int levels = 0;
-      for (int k = 0; k < depth_; ++k) {
-        const int lx = side == 0 ? sx - k * dx : sx + k * dx, ly = side == 0 ? sy - k * dy : sy + k * dy;
-        const int ax = dx != 0 ? lx : x0, bx = dx != 0 ? lx : x1, ay = dy != 0 ? ly : y0, by = dy != 0 ? ly : y1;
-        if (ax < 0 || ay < 0 || bx >= w || by >= hgt) continue;
-        levels += rect(count_, ax, ay, bx, by) > 0.5;
-      }
-      if (levels < min_levels_) return 0.0f;
+      if (levels[wi] < min_levels_ - 0.5f) return 0.0f;
       mean[side] = m;
       continue;
     }
-    double fs = 0.0;
+    double fs = 0.0;  // double, as the integral images: both paths give the same mean
     int fn = 0, levels = 0;
     for (int k = 0; k < depth_; ++k) {
       const int lx = side == 0 ? sx - k * dx : sx + k * dx, ly = side == 0 ? sy - k * dy : sy + k * dy;
@@ -122,26 +126,61 @@ int StepEdgeDetector::Run(const VoxelCloud& cloud, const std::vector<std::int16_
     height_[c] = s / static_cast<float>(n);
   }
 
-  // Integral images of the measured heights (count, sum, sum of squares) for the blocks.
+  // Integral images of the measured heights (count, sum) for the blocks' sums.
   const int w = g.width, hgt = g.height;
   const std::size_t W = static_cast<std::size_t>(w) + 1;
   count_.assign(W * (hgt + 1), 0.0);
   sum_.assign(W * (hgt + 1), 0.0);
-  square_.assign(W * (hgt + 1), 0.0);
   for (int y = 0; y < hgt; ++y) {
-    double rc = 0.0, rs = 0.0, rq = 0.0;
+    double rc = 0.0, rs = 0.0;
     for (int x = 0; x < w; ++x) {
       const float h = height_[static_cast<std::size_t>(y) * w + x];
       if (std::isfinite(h)) {
         rc += 1.0;
         rs += h;
-        rq += static_cast<double>(h) * h;
       }
       const std::size_t i = (y + 1) * W + x + 1, up = y * W + x + 1;
       count_[i] = count_[up] + rc;
       sum_[i] = sum_[up] + rs;
-      square_[i] = square_[up] + rq;
     }
+  }
+
+  // Sliding maximum and minimum of the measured heights over the blocks' shapes (x-links:
+  // depth_ along x, 2 half_ + 1 along y; y-links transposed), anchored at the far corner.
+  {
+    cv::Mat h(hgt, w, CV_32F, height_.data());
+    cv::Mat for_max(hgt, w, CV_32F), for_min(hgt, w, CV_32F);
+    for (int y = 0; y < hgt; ++y)
+      for (int x = 0; x < w; ++x) {
+        const float v = h.at<float>(y, x);
+        for_max.at<float>(y, x) = std::isfinite(v) ? v : -std::numeric_limits<float>::infinity();
+        for_min.at<float>(y, x) = std::isfinite(v) ? v : std::numeric_limits<float>::infinity();
+      }
+    max_x_.resize(nc);
+    min_x_.resize(nc);
+    max_y_.resize(nc);
+    min_y_.resize(nc);
+    const cv::Mat kx = cv::Mat::ones(2 * half_ + 1, depth_, CV_8U), ky = cv::Mat::ones(depth_, 2 * half_ + 1, CV_8U);
+    cv::Mat mx(hgt, w, CV_32F, max_x_.data()), nx(hgt, w, CV_32F, min_x_.data());
+    cv::Mat my(hgt, w, CV_32F, max_y_.data()), ny(hgt, w, CV_32F, min_y_.data());
+    const float inf = std::numeric_limits<float>::infinity();
+    cv::dilate(for_max, mx, kx, cv::Point(depth_ - 1, half_), 1, cv::BORDER_CONSTANT, cv::Scalar(-inf));
+    cv::erode(for_min, nx, kx, cv::Point(depth_ - 1, half_), 1, cv::BORDER_CONSTANT, cv::Scalar(inf));
+    cv::dilate(for_max, my, ky, cv::Point(half_, depth_ - 1), 1, cv::BORDER_CONSTANT, cv::Scalar(-inf));
+    cv::erode(for_min, ny, ky, cv::Point(half_, depth_ - 1), 1, cv::BORDER_CONSTANT, cv::Scalar(inf));
+    // Per block, how many of its depth_ lines across the link hold a measured cell.
+    cv::Mat measured(hgt, w, CV_32F);
+    for (int y = 0; y < hgt; ++y)
+      for (int x = 0; x < w; ++x) measured.at<float>(y, x) = std::isfinite(h.at<float>(y, x)) ? 1.0f : 0.0f;
+    levels_x_.resize(nc);
+    levels_y_.resize(nc);
+    cv::Mat lx(hgt, w, CV_32F, levels_x_.data()), ly(hgt, w, CV_32F, levels_y_.data()), line, any;
+    cv::boxFilter(measured, line, CV_32F, cv::Size(1, 2 * half_ + 1), cv::Point(0, half_), false, cv::BORDER_CONSTANT);
+    cv::threshold(line, any, 0.5, 1.0, cv::THRESH_BINARY);
+    cv::boxFilter(any, lx, CV_32F, cv::Size(depth_, 1), cv::Point(depth_ - 1, 0), false, cv::BORDER_CONSTANT);
+    cv::boxFilter(measured, line, CV_32F, cv::Size(2 * half_ + 1, 1), cv::Point(half_, 0), false, cv::BORDER_CONSTANT);
+    cv::threshold(line, any, 0.5, 1.0, cv::THRESH_BINARY);
+    cv::boxFilter(any, ly, CV_32F, cv::Size(1, depth_), cv::Point(0, depth_ - 1), false, cv::BORDER_CONSTANT);
   }
 
   // Contrast of every link; a step is at most what one plane's inlier band can hold.

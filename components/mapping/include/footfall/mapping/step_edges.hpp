@@ -70,7 +70,9 @@ class StepEdgeDetector {
 
   std::vector<float> height_;
   std::vector<float> contrast_x_, contrast_y_;  // link to the +x / +y neighbour
-  std::vector<double> count_, sum_, square_;    // integral images of the measured heights
+  std::vector<double> count_, sum_;             // integral images of the measured heights
+  std::vector<float> max_x_, min_x_, max_y_, min_y_;  // sliding extremes over the blocks
+  std::vector<float> levels_x_, levels_y_;            // lines with a measured cell, per block
   std::vector<std::uint8_t> raw_;
   int depth_ = 4, half_ = 3, min_levels_ = 2, closing_ = 5;  // in cells, set per Run
   cv::Mat kernel_, labels_, comp_stats_, comp_centroids_;
