@@ -66,7 +66,10 @@ struct MapperOptions {
   /// step: the cells beside it are taken out of every plane's mask before the connected
   /// components, so surfaces that touch 1 to 3 cm apart in height become separate regions
   /// (step_edges.hpp), m. 0 = off (components per plane alone). In [0, plane_distance_m].
-  double region_step_m = 0.005;
+  /// 6 mm, not the 5 mm the touching tiles were tuned on: at 5 mm moving_stone's seed 1
+  /// (the CI scenario) missed its moved stone; 8 mm leaves 1 cm joints uncut
+  /// (docs/mapping.md, the table of both).
+  double region_step_m = 0.006;
   /// Each voxel also marks the cells within half its pixel footprint (range / fx), so the
   /// edges of sparse far rows are not pulled in to the last sample's cell. Matters at
   /// 0.5 cm, where the far pixels are 6 to 8 mm apart.
