@@ -202,6 +202,17 @@ TEST(NetworkDecode, MalformedSampleFromAnotherParticipantIsRefusedAndTheReaderLi
       },
       10))
       << "the two participants never matched";
+  // And the reader's side too: a reliable writer has matched the reader before the reader
+  // has matched the writer, and a sample sent in between is dropped by the reader (seen
+  // once in a loaded suite run: the bad sample never counted).
+  ASSERT_TRUE(WaitFor(
+      [&] {
+        for (const fr::TopicInfo& t : ctx.Topics())
+          if (t.name == "/plans" && t.remote_writers > 0) return true;
+        return false;
+      },
+      10))
+      << "the listener never matched the other participant's writer";
 
   std::vector<std::uint8_t> bad = PlanWithBooleanTwo();
   ASSERT_TRUE(writer->write(&bad));
