@@ -8,16 +8,10 @@
 
 #include "footfall/mapping/voxel_downsampler.hpp"
 
+#include "point_set_push.hpp"
+
 namespace footfall::mapping {
 namespace {
-
-void Push(PointSet* p, double x, double y, double z) {
-  p->Reserve(p->size + 1);
-  p->x[p->size] = static_cast<float>(x);
-  p->y[p->size] = static_cast<float>(y);
-  p->z[p->size] = static_cast<float>(z);
-  ++p->size;
-}
 
 TEST(HorizontalPlaneSegmenter, FindsLevelPlanesAndLeavesWalls) {
   std::mt19937 rng(3);

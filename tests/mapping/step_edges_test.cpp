@@ -10,16 +10,10 @@
 
 #include "footfall/mapping/voxel_downsampler.hpp"
 
+#include "point_set_push.hpp"
+
 namespace footfall::mapping {
 namespace {
-
-void Push(PointSet* p, double x, double y, double z) {
-  p->Reserve(p->size + 1);
-  p->x[p->size] = static_cast<float>(x);
-  p->y[p->size] = static_cast<float>(y);
-  p->z[p->size] = static_cast<float>(z);
-  ++p->size;
-}
 
 // A 0.6 x 0.6 m patch at x in [0.1, 0.7), y in [-0.3, 0.3), points every 2.5 mm at
 // height(x, y) plus Gaussian noise (seeded), voxelized as the mapper does, every voxel

@@ -3,16 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include "point_set_push.hpp"
+
 namespace footfall::mapping {
 namespace {
-
-void Push(PointSet* p, float x, float y, float z) {
-  p->Reserve(p->size + 1);
-  p->x[p->size] = x;
-  p->y[p->size] = y;
-  p->z[p->size] = z;
-  ++p->size;
-}
 
 TEST(VoxelDownsampler, CentroidPerVoxelSortedByColumn) {
   RegionOfInterest roi;
