@@ -32,7 +32,10 @@ namespace ft = footfall::test;
 namespace {
 
 constexpr int kDomain = 47;
-const std::string kFootfall = FOOTFALL_BINARY_DIR "/bin/footfall";
+// FOOTFALL_BINARY runs another build's footfall (scripts/evaluate.sh on a copy of build/).
+const std::string kFootfall = std::getenv("FOOTFALL_BINARY") && *std::getenv("FOOTFALL_BINARY")
+                                  ? std::getenv("FOOTFALL_BINARY")
+                                  : FOOTFALL_BINARY_DIR "/bin/footfall";
 
 bool Replace(std::string* text, const std::string& from, const std::string& to) {
   const auto at = text->find(from);
