@@ -17,7 +17,8 @@ BUILD_DIR=${FOOTFALL_BUILD_DIR:-build}
 [ -x "$BUILD_DIR/bin/footfall" ] || scripts/build.sh
 FOOTFALL="$BUILD_DIR/bin/footfall"
 TRIALS=${TRIALS:-20}
-ROWS=${ROWS:-"lockstep freerun twohost server families faults"}
+# Free-running groups first, lock-step ones last: lock step does not depend on load.
+ROWS=${ROWS:-"freerun twohost server faults lockstep families stops"}
 OUT=${OUT:-out/evaluate}
 COMMIT=${FOOTFALL_EVAL_COMMIT:-$(git rev-parse --short HEAD 2>/dev/null || echo unknown)$(git diff --quiet HEAD 2>/dev/null || echo +changes)}
 mkdir -p "$OUT"
@@ -57,6 +58,23 @@ fault_rows() {
   grep -c '^\[       OK \]' "$log" | sed 's/^/passed runs: /'
 }
 
+# stop_rows: the walking controller told to stop after D m on the stepping stones, lock
+# step, 8 seeds a distance: it must stand (the time limit reached with no fall or misstep)
+# where it stopped, not walk on to the goal. One row per distance.
+stop_rows() {
+  for d in 0.6 0.9 1.2 1.55 1.85 2.15; do
+    local course="$OUT/stop_course_$d.yaml" tl
+    tl=$(python3 -c "print(round($d / 0.3 + 9, 1))")  # the walk there at 0.3 m/s and 9 s more
+    sed "s/^time_limit_s: .*/time_limit_s: $tl/" "$S/stepping_stones.yaml" > "$course"
+    local cmd="$FOOTFALL scenario $course --trials 8 --param walking_controller.stop_after_distance_m=$d --report $OUT/stop_$d"
+    echo "== stops / $d m: $cmd"
+    local t0=$SECONDS l0
+    l0=$(load)
+    $cmd > "$OUT/stop_$d.log" 2>&1 || true
+    record stops "stop after $d m" "$OUT/stop_$d" "$cmd" "$((SECONDS - t0))" "$l0" stop
+  done
+}
+
 S=launch_configs/scenarios
 for g in $ROWS; do
   ROWS_FILE="$OUT/rows_$g.tsv"
@@ -86,12 +104,13 @@ for g in $ROWS; do
         [ "$f" = mixed ] && row families "$f (free-running)" "$OUT/families_${f}_rt" "$OUT/courses_$f --trials 1 --realtime"
       done ;;
     faults) fault_rows ;;
-    *) echo "unknown row group '$g' (lockstep freerun twohost server families faults)" >&2; exit 2 ;;
+    stops) stop_rows ;;
+    *) echo "unknown row group '$g' (lockstep freerun twohost server families faults stops)" >&2; exit 2 ;;
   esac
 done
 
 rows=()
-for g in lockstep freerun twohost server families faults; do
+for g in lockstep freerun twohost server families faults stops; do
   [ -s "$OUT/rows_$g.tsv" ] && rows+=("$OUT/rows_$g.tsv")
 done
 python3 scripts/results_table.py "${rows[@]}" > docs/results.md

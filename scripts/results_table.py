@@ -23,6 +23,22 @@ def latency(lat, key):
     return "-" if not s or s.get("n", 0) == 0 else f"{fmt(s)} ({fmt(s, 'p99')})"
 
 
+def stop_row(group, name, rdir, cmd, secs, loads, commit):
+    """A stop's success is standing where it stopped: the time limit reached, no fall."""
+    path = os.path.join(rdir, "report.json")
+    if not os.path.exists(path):
+        return f"| {group} | {name} | no report (see {rdir}.log) | | | | | | | {commit} | {loads} | `{cmd}` | {secs} |"
+    runs = json.load(open(path)).get("runs", [])
+    stood = sum(r["outcome"] == "timeout" for r in runs)
+    bad = {}
+    for r in runs:
+        if r["outcome"] != "timeout":
+            key = "walked on to the goal" if r["outcome"] == "success" else r["outcome"]
+            bad.setdefault(key, []).append(str(r.get("seed")))
+    other = ", ".join(f"{k}: seed {' '.join(v)}" for k, v in sorted(bad.items())) or "none"
+    return f"| {group} | {name} | stood {stood} / {len(runs)} | {other} | | | | | | {commit} | {loads} | `{cmd}` | {secs} |"
+
+
 def scenario_row(group, name, rdir, cmd, secs, loads, commit):
     path = os.path.join(rdir, "report.json")
     if not os.path.exists(path):
@@ -61,7 +77,9 @@ def main(rows_files):
           f"{os.cpu_count()} cores); do not edit by hand (the history of earlier measurements is in "
           "`docs/results_history.md`). Each scenario row is one `footfall scenario` command, its report in "
           "the folder named; each faults row is one test of `test_system_two_host_faults` run the "
-          "number of times shown, in two network namespaces on the stepping stones. Latencies in ms, "
+          "number of times shown, in two network namespaces on the stepping stones; each stops row is the "
+          "controller told to stop after that distance on the stepping stones (success: it stands there "
+          "until the time limit, no fall, no misstep, not walking on to the goal). Latencies in ms, "
           "median (p99) over the row's trials: mapping compute per frame, footstep request to plan "
           "received by the controller, terrain change to the regenerated swing. Revisions per step: "
           "median over trials of unsolicited plan revisions / steps. Speed: median over successful "
@@ -76,6 +94,8 @@ def main(rows_files):
             loads = f"{l0}-{l1}"
             if kind == "gtest":
                 print(gtest_row(group, name, rdir, cmd, secs, loads, commit))
+            elif kind == "stop":
+                print(stop_row(group, name, rdir, cmd, secs, loads, commit))
             else:
                 print(scenario_row(group, name, rdir, cmd, secs, loads, commit))
 

@@ -317,6 +317,75 @@ TEST(WalkingController, PlannerSilentPastTimeoutStops) {
   EXPECT_EQ(loop.not_ok, 0);
 }
 
+// request_pose_lag_s: a request describes the robot as it was that long ago. Two identical
+// walks, one asking 10 ms later with a 10 ms lag, must send the same request: the same
+// stamp and the same footholds relative to the same base.
+TEST(WalkingController, RequestWithAPoseLagDescribesTheRobotAsItWasThen) {
+  WalkingControllerOptions now_options = Loop::Options(), lag_options = Loop::Options();
+  now_options.request_pose_lag_s = 0.0;
+  lag_options.request_pose_lag_s = 0.01;
+  Loop now(now_options), lagged(lag_options);
+  now.RunUntil(1.0);
+  lagged.RunUntil(1.0);
+  const auto plan = StraightWalk(6, 0.21);
+  ASSERT_TRUE(now.controller.SetPlan(plan, now.t));
+  ASSERT_TRUE(lagged.controller.SetPlan(plan, lagged.t));
+  // 0.1 s into the first swing (found on a third, identical walk). A call comes before the
+  // tick at its time, so the newest tick of `now` asked at t_ask - lag + dt is t_ask - lag.
+  double swing_start = -1.0;
+  Loop probe(lag_options);
+  probe.RunUntil(1.0);
+  ASSERT_TRUE(probe.controller.SetPlan(plan, probe.t));
+  probe.RunUntil(3.0, [&](double t) {
+    if (swing_start < 0 && probe.controller.signals().swinging) swing_start = t;
+  });
+  ASSERT_GT(swing_start, 0.0) << "no swing";
+  const double t_ask = swing_start + 0.1, lag = 0.01;
+  FootstepRequestInfo a, b;
+  bool asked_a = false, asked_b = false;
+  now.RunUntil(3.0, [&](double t) {
+    if (!asked_a && t >= t_ask - lag + now.dt - 1e-9) { a = now.controller.MakeFootstepRequest(t); asked_a = true; }
+  });
+  lagged.RunUntil(3.0, [&](double t) {
+    if (!asked_b && t >= t_ask - 1e-9) { b = lagged.controller.MakeFootstepRequest(t); asked_b = true; }
+  });
+  ASSERT_TRUE(asked_a && asked_b);
+  ASSERT_TRUE(b.swinging) << "asked outside a swing at " << t_ask;
+  EXPECT_NEAR(b.stamp, t_ask - lag, 1e-9);
+  EXPECT_NEAR(a.stamp, b.stamp, 1e-9);
+  EXPECT_EQ(a.stance.side, b.stance.side);
+  EXPECT_LT((a.stance.pose.position - b.stance.pose.position).norm(), 1e-9);
+  EXPECT_NEAR(a.stance.pose.yaw, b.stance.pose.yaw, 1e-9);
+  EXPECT_LT((a.swing_target.pose.position - b.swing_target.pose.position).norm(), 1e-9);
+  // Touchdown counts from the stamp (the planner adds the two).
+  EXPECT_NEAR(a.time_to_touchdown_s, b.time_to_touchdown_s, 1e-9);
+  EXPECT_GT(b.time_to_touchdown_s, 0.0);
+  ASSERT_EQ(a.buffered_count, b.buffered_count);
+  for (int i = 0; i < a.buffered_count; ++i)
+    EXPECT_LT((a.buffered[i].pose.position - b.buffered[i].pose.position).norm(), 1e-9) << "buffered step " << i;
+  // And the lag is real: the base moved in those 10 ms (about 0.5 mm early in the first
+  // step), so a request of now differs by far more than the 1e-9 above.
+  FootstepRequestInfo c;
+  bool asked_c = false;
+  Loop now2(now_options);
+  now2.RunUntil(1.0);
+  ASSERT_TRUE(now2.controller.SetPlan(plan, now2.t));
+  now2.RunUntil(3.0, [&](double t) {
+    if (!asked_c && t >= t_ask - 1e-9) { c = now2.controller.MakeFootstepRequest(t); asked_c = true; }
+  });
+  EXPECT_GT((c.stance.pose.position - b.stance.pose.position).norm(), 1e-4);
+}
+
+TEST(WalkingController, RequestPoseLagOutsideItsHistoryIsRefused) {
+  WalkingControllerOptions o = Loop::Options();
+  o.request_pose_lag_s = 0.2;
+  EXPECT_NE(o.Validate().find("request_pose_lag_s"), std::string::npos) << o.Validate();
+  o.request_pose_lag_s = -0.001;
+  EXPECT_NE(o.Validate().find("request_pose_lag_s"), std::string::npos);
+  o.request_pose_lag_s = 0.05;
+  EXPECT_EQ(o.Validate(), "");
+}
+
 TEST(WalkingController, RequestsOncePerSingleSupportAndTakesStanceRelativePlans) {
   WalkingControllerOptions o = Loop::Options();
   o.planner_timeout_s = 1.0;

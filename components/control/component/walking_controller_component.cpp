@@ -64,6 +64,9 @@ class WalkingControllerComponent : public runtime::Component {
                                                  {"swing-leg ZMP compensation, s^2 (0 = off)", 0.0, 0.02});
     o.request_phase = declare_parameter<double>("request_phase", o.request_phase,
                                                 {"fraction of single support at which the next plan is requested", 0.0, 0.9});
+    o.request_pose_lag_s = declare_parameter<double>(
+        "request_pose_lag_s", o.request_pose_lag_s,
+        {"a request's poses and stamp are of this long ago, an instant the VIO has sampled, s (0 = now)", 0.0, 0.06});
     o.buffer.max_landing_change_m =
         declare_parameter<double>("max_landing_change_m", o.buffer.max_landing_change_m, {"mid-swing landing change bound, m", 0.0, 2.0});
     o.buffer.min_swing_time_left_s =
@@ -411,7 +414,7 @@ class WalkingControllerComponent : public runtime::Component {
     if (controller_->FootstepRequestNeeded(t)) {
       const FootstepRequestInfo info = controller_->MakeFootstepRequest(t);
       newest_request_.store(info.seq, std::memory_order_release);
-      PublishRequest(info, s);
+      PublishRequest(info);
     }
     if (ticks_ % static_cast<std::uint64_t>(status_every_) == 0) PublishStatus(t, s);
   }
@@ -516,9 +519,10 @@ class WalkingControllerComponent : public runtime::Component {
     }
   }
 
-  void PublishRequest(const FootstepRequestInfo& info, const footfall::msg::RobotState& s) {
+  void PublishRequest(const FootstepRequestInfo& info) {
     auto r = request_pub_->Borrow();
-    r->header().stamp(s.header().stamp());
+    // The instant the request's poses describe (request_pose_lag_s before the state).
+    r->header().stamp(mc::ToTimeMsg(info.stamp));
     r->header().frame_id() = "base_level";
     r->seq(info.seq);
     // FootstepRequestInfo poses are already in the levelled base frame.

@@ -71,6 +71,10 @@ std::string WalkingControllerOptions::Validate() const {
   else if (!(standing_request_period_s > 0.0))
     s << "WalkingControllerOptions.standing_request_period_s must be > 0, got "
       << standing_request_period_s;
+  else if (!(std::isfinite(request_pose_lag_s) && request_pose_lag_s >= 0.0 &&
+             request_pose_lag_s <= (kRequestBaseHistoryTicks - 1) * preview.dt + 1e-12))
+    s << "WalkingControllerOptions.request_pose_lag_s must be in [0, " << (kRequestBaseHistoryTicks - 1) * preview.dt
+      << "] s (" << kRequestBaseHistoryTicks - 1 << " control periods), got " << request_pose_lag_s;
   else if (!(height_settle_s > 0.0))
     s << "WalkingControllerOptions.height_settle_s must be > 0, got " << height_settle_s;
   else if (!(std::isfinite(swing_zmp_gain) && swing_zmp_gain >= 0.0 && swing_zmp_gain <= 0.02))
@@ -134,6 +138,7 @@ void WalkingController::Initialise(const SensorInput& in, double t) {
   height_ = Quintic(t, options_.height_settle_s, {est.com.z() - ground}, {options_.preview.com_height});
   swing_active_ = false;
   requested_this_swing_ = false;
+  base_history_size_ = base_history_next_ = 0;
   ik_unreachable_ticks_ = bad_input_ticks_ = 0;
   last_plan_time_ = t;
   unanswered_since_ = -1.0;
@@ -224,6 +229,12 @@ JointTargets WalkingController::Tick(const SensorInput& in, double t) {
 
   // State estimate and stabiliser.
   const EstimatedState& est = estimator_.Update(in, support, planned);
+  BaseSample& b = base_history_[static_cast<std::size_t>(base_history_next_)];
+  b.t = t;
+  b.pelvis = est.pelvis;
+  b.yaw = std::atan2(est.pelvis_rotation(1, 0), est.pelvis_rotation(0, 0));
+  base_history_next_ = (base_history_next_ + 1) % kRequestBaseHistoryTicks;
+  base_history_size_ = std::min(base_history_size_ + 1, kRequestBaseHistoryTicks);
   StabiliserInput si;
   si.com_ref = com_ref;
   si.com_vel_ref = com_vel_ref;
@@ -477,30 +488,49 @@ bool WalkingController::FootstepRequestNeeded(double t) const {
   return false;
 }
 
+const WalkingController::BaseSample& WalkingController::BaseAtLeastAgo(double t, double lag) const {
+  // Newest first; the oldest kept when none is old enough (the first ticks of a run).
+  int k = (base_history_next_ + kRequestBaseHistoryTicks - 1) % kRequestBaseHistoryTicks;
+  for (int n = 1; n < base_history_size_; ++n) {
+    if (base_history_[static_cast<std::size_t>(k)].t <= t - lag + 1e-9) break;
+    k = (k + kRequestBaseHistoryTicks - 1) % kRequestBaseHistoryTicks;
+  }
+  return base_history_[static_cast<std::size_t>(k)];
+}
+
 FootstepRequestInfo WalkingController::MakeFootstepRequest(double t) {
   FootstepRequestInfo r;
   r.seq = next_seq_++;
-  r.stamp = t;
   r.command = command_;
+  // Every pose of the request is relative to the base of request_pose_lag_s ago, and the
+  // request is stamped then: the footholds do not move, and the VIO has that instant.
+  BaseSample now;
   const EstimatedState& est = estimator_.state();
-  const double base_yaw = std::atan2(est.pelvis_rotation(1, 0), est.pelvis_rotation(0, 0));
+  now.t = t;
+  now.pelvis = est.pelvis;
+  now.yaw = std::atan2(est.pelvis_rotation(1, 0), est.pelvis_rotation(0, 0));
+  const BaseSample& base = base_history_size_ > 0 ? BaseAtLeastAgo(t, options_.request_pose_lag_s) : now;
+  r.stamp = base.t;
+  const double base_yaw = base.yaw;
+  const Eigen::Vector3d& origin = base.pelvis;
   const Side stance = buffer_.stance_side(t);
   r.stance.side = stance;
-  r.stance.pose = Relative(est.pelvis, base_yaw, buffer_.foot(stance));
+  r.stance.pose = Relative(origin, base_yaw, buffer_.foot(stance));
   r.swinging = swing_active_ && buffer_.swinging(t);
   int first = 0;
   if (!buffer_.empty()) {
     r.swing_target = buffer_.step(0);
-    r.swing_target.pose = Relative(est.pelvis, base_yaw, buffer_.step(0).pose);
-    r.time_to_touchdown_s = std::max(0.0, buffer_.step_landing_time(0) - t);
+    r.swing_target.pose = Relative(origin, base_yaw, buffer_.step(0).pose);
+    // From the stamp, the instant the request describes (the planner adds it to the stamp).
+    r.time_to_touchdown_s = std::max(0.0, buffer_.step_landing_time(0) - r.stamp);
     first = 1;
   } else {
     r.swing_target.side = Other(stance);
-    r.swing_target.pose = Relative(est.pelvis, base_yaw, buffer_.foot(Other(stance)));
+    r.swing_target.pose = Relative(origin, base_yaw, buffer_.foot(Other(stance)));
   }
   for (int i = first; i < buffer_.size() && r.buffered_count < 8; ++i) {
     Footstep s = buffer_.step(i);
-    s.pose = Relative(est.pelvis, base_yaw, s.pose);
+    s.pose = Relative(origin, base_yaw, s.pose);
     r.buffered[r.buffered_count++] = s;
   }
   RequestRecord& rec = requests_[r.seq % requests_.size()];

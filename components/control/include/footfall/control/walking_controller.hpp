@@ -25,6 +25,10 @@ namespace footfall::control {
 
 /// Every parameter of the controller, one struct per part. Defaults are documented in
 /// each part's header and in docs/control.md.
+/// Ticks of the levelled base the controller keeps for its footstep requests
+/// (WalkingControllerOptions::request_pose_lag_s).
+inline constexpr int kRequestBaseHistoryTicks = 32;
+
 struct WalkingControllerOptions {
   RobotModel model;
   PreviewOptions preview;            ///< preview.dt is the control period
@@ -47,6 +51,14 @@ struct WalkingControllerOptions {
   double request_phase = 0.05;
   /// While standing with a non-zero walk command, ask this often, s.
   double standing_request_period_s = 0.5;
+  /// A footstep request describes the robot as it was this long ago, s: the newest tick at
+  /// least this old gives the base its poses are relative to, and the request's stamp. The
+  /// footholds (stance sole, swing target, buffered steps) are fixed in the world, so any
+  /// recent instant describes them; one the vision host's VIO (200 Hz) has already sampled
+  /// lets the planner answer at once instead of waiting up to a VIO period and its transport
+  /// for a pose at the stamp (Sec. V-A: a footstep update of a few ms). 0 = the newest tick.
+  /// In [0, (kRequestBaseHistoryTicks - 1) control periods]; 0.01 is two VIO periods.
+  double request_pose_lag_s = 0.01;
   /// Time to bring the CoM from its initial height to preview.com_height, s.
   double height_settle_s = 1.0;
   int pelvis_iterations = 3;         ///< fixed-point iterations of the pelvis fix
@@ -114,14 +126,14 @@ struct ControllerSignals {
 /// yaw, gravity-aligned): frame "base_level".
 struct FootstepRequestInfo {
   std::uint32_t seq = 0;
-  double stamp = 0.0;                        ///< controller time, s
+  double stamp = 0.0;                        ///< controller time the poses describe, s
   Footstep stance;                           ///< stance foot (side, pose)
   Footstep swing_target;                     ///< where the swing foot is heading (or stands)
   bool swinging = false;
   int buffered_count = 0;                    ///< steps after the swing target
   std::array<Footstep, 8> buffered{};
   Eigen::Vector3d command = Eigen::Vector3d::Zero();  ///< vx, vy (m/s), yaw rate (rad/s)
-  double time_to_touchdown_s = 0.0;
+  double time_to_touchdown_s = 0.0;          ///< from stamp to the swing's touchdown, s
 };
 
 /// The walking controller facade. One thread calls everything (the adapter queues plans
@@ -240,6 +252,16 @@ class WalkingController {
     int completed = -1;
   };
   std::array<RequestRecord, 8> requests_{};
+  // The levelled base of the last ticks, for requests of request_pose_lag_s ago (a ring;
+  // no allocation on the control thread).
+  struct BaseSample {
+    double t = 0.0;
+    Eigen::Vector3d pelvis = Eigen::Vector3d::Zero();
+    double yaw = 0.0;
+  };
+  std::array<BaseSample, kRequestBaseHistoryTicks> base_history_{};
+  int base_history_size_ = 0, base_history_next_ = 0;
+  const BaseSample& BaseAtLeastAgo(double t, double lag) const;
   std::uint32_t plans_accepted_ = 0, plans_rejected_ = 0;
   ChangeResult last_rejection_;
   ControllerSignals signals_;
