@@ -252,6 +252,7 @@ TEST_F(WalkingControllerComponentTest, RefusedPlansAreCountedOnDiagnostics) {
 
 TEST_F(WalkingControllerComponentTest, DuplicateAndOlderRevisionsAreIgnored) {
   const auto r = WaitForRequest();
+  SendPlan(PlanFor(r));  // the first answer binds the planner (plan_gate.hpp)
   auto p = PlanFor(r);
   p.revision(2);
   SendPlan(p);
@@ -261,7 +262,7 @@ TEST_F(WalkingControllerComponentTest, DuplicateAndOlderRevisionsAreIgnored) {
   SendPlan(older);
   Run(20);
   ASSERT_FALSE(status_->empty());
-  EXPECT_EQ(status_->back().plans_accepted(), 1u) << log_->All();
+  EXPECT_EQ(status_->back().plans_accepted(), 2u) << log_->All();
   EXPECT_EQ(status_->back().plans_ignored(), 2u);
   EXPECT_EQ(status_->back().plans_rejected(), 0u);
 }

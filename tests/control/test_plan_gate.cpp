@@ -31,7 +31,7 @@ bool Says(const GateResult& r, const char* text) { return std::strstr(r.why.reas
 
 TEST(PlanGate, FirstWriterBindsAndAnotherIsRefusedWhileItIsAlive) {
   PlanGate gate;
-  gate.NoteRequest(1);
+  gate.NoteRequest(1, 10.0);
   const GateResult a = gate.Admit(Plan(1, 0, Writer(1), 10.0), 10.001);
   ASSERT_TRUE(a) << a.why.reason;
   EXPECT_TRUE(a.first_bind);
@@ -48,9 +48,9 @@ TEST(PlanGate, FirstWriterBindsAndAnotherIsRefusedWhileItIsAlive) {
 
 TEST(PlanGate, AnotherWriterTakesOverOnlyAfterTheBoundOneWasSilent) {
   PlanGate gate;  // rebind_after_s 1.0
-  gate.NoteRequest(5);
+  gate.NoteRequest(5, 1.0);
   ASSERT_TRUE(gate.Admit(Plan(5, 0, Writer(1), 1.0), 1.0));
-  gate.NoteRequest(6);
+  gate.NoteRequest(6, 1.0);
   EXPECT_EQ(gate.Admit(Plan(6, 0, Writer(2), 1.9), 1.9).verdict, GateResult::kRefuse);  // 0.9 s of silence
   // The refused answer of a non-OK status never takes over, even after the silence.
   PlanHeader failed = Plan(6, 0, Writer(2), 2.5);
@@ -66,19 +66,65 @@ TEST(PlanGate, AnotherWriterTakesOverOnlyAfterTheBoundOneWasSilent) {
 
 TEST(PlanGate, RefusedOrIgnoredAnswersOfTheBoundPlannerKeepItAlive) {
   PlanGate gate;
-  gate.NoteRequest(1);
+  gate.NoteRequest(1, 1.0);
   ASSERT_TRUE(gate.Admit(Plan(1, 0, Writer(1), 1.0), 1.0));
-  EXPECT_EQ(gate.Admit(Plan(1, 0, Writer(1), 1.8), 1.8).verdict, GateResult::kIgnore);  // duplicate
-  EXPECT_NEAR(gate.silence_s(2.0), 0.2, 1e-12);
-  // So another writer at 2.5 s (0.7 s after the duplicate) cannot take over.
-  gate.NoteRequest(2);
-  EXPECT_EQ(gate.Admit(Plan(2, 0, Writer(2), 2.5), 2.5).verdict, GateResult::kRefuse);
+  gate.NoteRequest(2, 1.1);
+  EXPECT_NEAR(gate.silence_s(1.7), 0.6, 1e-12);  // request 2 unanswered since 1.1 s
+  // A refused answer (stamped 1.8 s ago) still answers it.
+  EXPECT_EQ(gate.Admit(Plan(2, 0, Writer(1), 0.0), 1.8).verdict, GateResult::kRefuse);
+  EXPECT_EQ(gate.silence_s(2.0), 0.0);
+  gate.NoteRequest(3, 2.0);
+  // A late duplicate of an older answer is ignored, and does not answer request 3.
+  EXPECT_EQ(gate.Admit(Plan(1, 0, Writer(1), 2.8), 2.8).verdict, GateResult::kIgnore);
+  EXPECT_NEAR(gate.silence_s(2.9), 0.9, 1e-12);
+  // So another writer cannot take over at 2.9 s (0.9 s unanswered), and can at 3.1 s.
+  EXPECT_EQ(gate.Admit(Plan(3, 0, Writer(2), 2.9), 2.9).verdict, GateResult::kRefuse);
+  EXPECT_TRUE(gate.Admit(Plan(3, 0, Writer(2), 3.1), 3.1).rebound);
+}
+
+// Seen in the two-host fault test: the bound planner answered request 1, the robot asked
+// nothing for 1.5 s (standing before its start), and a forger's copy of the answer to
+// request 2 arrived first: counted as silence, it took over and the robot fell. Time in
+// which nothing was asked is not silence.
+TEST(PlanGate, TimeWithoutRequestsIsNotSilence) {
+  PlanGate gate;  // rebind_after_s 1.0
+  gate.NoteRequest(1, 1.0);
+  ASSERT_TRUE(gate.Admit(Plan(1, 0, Writer(1), 1.0), 1.0));
+  EXPECT_EQ(gate.silence_s(2.5), 0.0);
+  gate.NoteRequest(2, 2.5);
+  const GateResult forged = gate.Admit(Plan(2, 0, Writer(2), 2.501), 2.501);
+  EXPECT_EQ(forged.verdict, GateResult::kRefuse);
+  EXPECT_TRUE(forged.foreign);
+  EXPECT_TRUE(gate.Admit(Plan(2, 0, Writer(1), 2.502), 2.502));
+  EXPECT_EQ(gate.planner(), Writer(1));
+}
+
+// A revision changes a plan its writer gave: from a writer that gave none it binds nothing,
+// first or after a silence; nor does a replayed answer to an older request.
+TEST(PlanGate, OnlyAFirstAnswerToTheNewestRequestBindsAWriter) {
+  PlanGate gate;
+  gate.NoteRequest(1, 1.0);
+  const GateResult rev = gate.Admit(Plan(1, 1, Writer(2), 1.0), 1.0);
+  EXPECT_EQ(rev.verdict, GateResult::kRefuse);
+  EXPECT_TRUE(Says(rev, "only a first answer")) << rev.why.reason;
+  EXPECT_FALSE(gate.bound());
+  ASSERT_TRUE(gate.Admit(Plan(1, 0, Writer(1), 1.0), 1.0).first_bind);
+  gate.NoteRequest(2, 2.0);
+  gate.NoteRequest(3, 2.5);
+  // Writer 1 has left request 2 unanswered for 2.5 s at 4.5 s: silent.
+  EXPECT_NEAR(gate.silence_s(4.5), 2.5, 1e-12);
+  EXPECT_TRUE(gate.Admit(Plan(3, 1, Writer(2), 4.5), 4.5).foreign) << "a revision took over";
+  EXPECT_TRUE(gate.Admit(Plan(2, 0, Writer(2), 4.5), 4.5).foreign) << "an answer to an older request took over";
+  const GateResult take = gate.Admit(Plan(3, 0, Writer(2), 4.5), 4.5);
+  ASSERT_TRUE(take) << take.why.reason;
+  EXPECT_TRUE(take.rebound);
+  EXPECT_EQ(gate.silence_s(4.6), 0.0);
 }
 
 TEST(PlanGate, OnlyAnswersToRequestsThatWereMade) {
   PlanGate gate;
   EXPECT_EQ(gate.Admit(Plan(1, 0, Writer(1), 1.0), 1.0).verdict, GateResult::kRefuse);  // no request yet
-  gate.NoteRequest(3);
+  gate.NoteRequest(3, 1.0);
   const GateResult r = gate.Admit(Plan(4, 0, Writer(1), 1.0), 1.0);
   EXPECT_EQ(r.verdict, GateResult::kRefuse);
   EXPECT_TRUE(Says(r, "never made")) << r.why.reason;
@@ -89,7 +135,7 @@ TEST(PlanGate, OnlyAnswersToRequestsThatWereMade) {
 
 TEST(PlanGate, LateDuplicateAndOutOfOrderPlansAreIgnored) {
   PlanGate gate;
-  gate.NoteRequest(8);
+  gate.NoteRequest(8, 1.0);
   ASSERT_TRUE(gate.Admit(Plan(7, 0, Writer(1), 1.0), 1.0));
   ASSERT_TRUE(gate.Admit(Plan(8, 0, Writer(1), 1.1), 1.1));
   GateResult late = gate.Admit(Plan(7, 1, Writer(1), 1.2), 1.2);  // a revision of the older request
@@ -105,7 +151,7 @@ TEST(PlanGate, LateDuplicateAndOutOfOrderPlansAreIgnored) {
 
 TEST(PlanGate, StaleFutureAndOldMapStampsAreRefused) {
   PlanGate gate;  // max_plan_age 0.5 s, max_future 0.05 s, max_map_age 1.0 s
-  gate.NoteRequest(2);
+  gate.NoteRequest(2, 10.0);
   const GateResult stale = gate.Admit(Plan(1, 0, Writer(1), 0.0), 10.0);  // stamped 10 s ago
   EXPECT_EQ(stale.verdict, GateResult::kRefuse);
   EXPECT_TRUE(Says(stale, "stale plan")) << stale.why.reason;
@@ -130,7 +176,7 @@ TEST(PlanGate, StaleFutureAndOldMapStampsAreRefused) {
 // committed, so the same request and revision with good content still passes.
 TEST(PlanGate, OnlyCommittedPlansBindAndAdvanceTheOrder) {
   PlanGate gate;
-  gate.NoteRequest(1);
+  gate.NoteRequest(1, 1.0);
   ASSERT_TRUE(gate.Check(Plan(1, 0, Writer(1), 1.0), 1.0));
   EXPECT_FALSE(gate.bound());
   ASSERT_TRUE(gate.Check(Plan(1, 0, Writer(2), 1.0), 1.0)) << "nothing is bound before a commit";
@@ -141,11 +187,11 @@ TEST(PlanGate, OnlyCommittedPlansBindAndAdvanceTheOrder) {
 
 TEST(PlanGate, ResetForgetsTheBinding) {
   PlanGate gate;
-  gate.NoteRequest(1);
+  gate.NoteRequest(1, 1.0);
   ASSERT_TRUE(gate.Admit(Plan(1, 0, Writer(1), 1.0), 1.0));
   gate.Reset();
   EXPECT_FALSE(gate.bound());
-  gate.NoteRequest(1);
+  gate.NoteRequest(1, 1.0);
   EXPECT_TRUE(gate.Admit(Plan(1, 0, Writer(2), 1.1), 1.1).first_bind);
 }
 

@@ -185,7 +185,7 @@ class WalkingControllerComponent : public runtime::Component {
     GateResult g;
     {
       std::lock_guard<std::mutex> lock(mailbox_mutex_);
-      gate_->NoteRequest(newest_request_.load(std::memory_order_acquire));
+      NoteRequests();
       g = gate_->Check(h, state_time_.load(std::memory_order_acquire));
     }
     if (g.verdict == GateResult::kIgnore) {
@@ -413,6 +413,7 @@ class WalkingControllerComponent : public runtime::Component {
     ReportPlannerState(t);
     if (controller_->FootstepRequestNeeded(t)) {
       const FootstepRequestInfo info = controller_->MakeFootstepRequest(t);
+      request_times_[info.seq % request_times_.size()].store(t, std::memory_order_relaxed);
       newest_request_.store(info.seq, std::memory_order_release);
       PublishRequest(info);
     }
@@ -517,6 +518,17 @@ class WalkingControllerComponent : public runtime::Component {
       diagnostics().ClearError();
       logger()->info("planner back at {:.2f} s: a plan was accepted, walking on", t);
     }
+  }
+
+  // Tells the gate of the requests made since it last heard (under mailbox_mutex_). Eight
+  // requests take seconds; the ring is only overwritten after that many.
+  void NoteRequests() {
+    const std::uint32_t newest = newest_request_.load(std::memory_order_acquire);
+    const auto kept = static_cast<std::uint32_t>(request_times_.size());
+    std::uint32_t first = gate_->newest_request() + 1;
+    if (newest >= kept && first < newest - (kept - 1)) first = newest - (kept - 1);
+    for (std::uint32_t seq = first; seq != 0 && seq <= newest; ++seq)
+      gate_->NoteRequest(seq, request_times_[seq % kept].load(std::memory_order_relaxed));
   }
 
   void PublishRequest(const FootstepRequestInfo& info) {
@@ -660,6 +672,9 @@ class WalkingControllerComponent : public runtime::Component {
   int mailbox_head_ = 0, mailbox_count_ = 0;
   std::atomic<double> state_time_{0.0};
   std::atomic<std::uint32_t> newest_request_{0};
+  // When each of the last requests was made (by seq % 8), for the gate's silence: written
+  // by the control thread before newest_request_, read after it (no lock on that thread).
+  std::array<std::atomic<double>, 8> request_times_{};
   std::atomic<std::uint64_t> plans_refused_{0}, plans_ignored_{0}, planner_lost_count_{0};
   std::atomic<std::uint64_t> planner_answers_{0};  // answers of the bound planner (DDS thread)
   std::uint64_t answers_seen_ = 0;                 // control thread

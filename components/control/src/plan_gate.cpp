@@ -1,5 +1,6 @@
 #include "footfall/control/plan_gate.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -41,8 +42,25 @@ void PlanGate::Reset() {
   *this = PlanGate(o);
 }
 
+void PlanGate::NoteRequest(std::uint32_t seq, double made_at_s) {
+  if (seq <= newest_request_) return;
+  request_time_[seq % request_time_.size()] = made_at_s;
+  newest_request_ = seq;
+}
+
 double PlanGate::silence_s(double now_s) const {
-  return bound_ ? now_s - last_heard_s_ : std::numeric_limits<double>::infinity();
+  if (!bound_) return std::numeric_limits<double>::infinity();
+  if (heard_seq_ >= newest_request_) return 0.0;
+  // The first request it has not answered; when that is older than the kept times, the
+  // oldest kept (the silence is then longer still).
+  const auto kept = static_cast<std::uint32_t>(request_time_.size());
+  std::uint32_t first = heard_seq_ + 1;
+  if (newest_request_ - first >= kept) first = newest_request_ - (kept - 1);
+  return now_s - request_time_[first % kept];
+}
+
+void PlanGate::Heard(std::uint32_t request_seq) {
+  if (request_seq > heard_seq_) heard_seq_ = std::min(request_seq, newest_request_);
 }
 
 GateResult PlanGate::Check(const PlanHeader& h, double now_s) {
@@ -54,9 +72,20 @@ GateResult PlanGate::Check(const PlanHeader& h, double now_s) {
   };
   // 1. One planner.
   if (!bound_) {
+    // Only a first answer (revision 0) binds: a revision changes a plan this writer never
+    // gave the controller (a forger copying the live request with revision + 1).
+    if (h.revision != 0) {
+      char theirs[48];
+      return refuse(GateResult::kRefuse,
+                    ChangeResult::Refuse("plan for request %u revision %u from writer %s: no planner is bound, and only a "
+                                         "first answer (revision 0) binds one",
+                                         h.request_seq, h.revision, h.writer.Format(theirs)));
+    }
     r.first_bind = true;
   } else if (h.writer != planner_) {
-    if (h.ok && now_s - last_heard_s_ > options_.rebind_after_s) {
+    // Another writer takes over only from a silent planner, with an OK first answer to
+    // the newest request (not a revision, not a replay of an old answer).
+    if (h.ok && h.revision == 0 && h.request_seq == newest_request_ && silence_s(now_s) > options_.rebind_after_s) {
       r.rebound = true;
     } else {
       ++foreign_plans_;
@@ -70,7 +99,7 @@ GateResult PlanGate::Check(const PlanHeader& h, double now_s) {
     }
   }
   // A refused or ignored answer of the bound planner still shows it is alive.
-  if (bound_ && h.writer == planner_) last_heard_s_ = now_s;
+  if (bound_ && h.writer == planner_) Heard(h.request_seq);
   // 2. Only answers to requests that were made.
   if (h.request_seq == 0 || h.request_seq > newest_request_)
     return refuse(GateResult::kRefuse, ChangeResult::Refuse("plan answers request %u, which was never made (newest request %u)",
@@ -102,9 +131,10 @@ GateResult PlanGate::Check(const PlanHeader& h, double now_s) {
 void PlanGate::Commit(const PlanHeader& h, double now_s) {
   // This writer is the planner, and this is the newest answer.
   if (!bound_ || h.writer != planner_) answered_ = false;  // a new planner: order starts anew
+  if (!bound_ || h.writer != planner_) heard_seq_ = 0;
   bound_ = true;
   planner_ = h.writer;
-  last_heard_s_ = now_s;
+  Heard(h.request_seq);
   if (answered_ && (h.request_seq < newest_seq_ || (h.request_seq == newest_seq_ && h.revision <= newest_revision_))) return;
   answered_ = true;
   newest_seq_ = h.request_seq;

@@ -4,12 +4,15 @@
 // Step Data Buffer here, before a plan can take a mailbox slot.
 //
 // The rules, in the order they are checked:
-//   1. One planner. The first writer that answers binds; a plan from any other writer is
-//      refused while the bound one is alive (it answered within rebind_after_s). Two
-//      planners on one domain is a configuration error, reported, never a race the
-//      controller loses. When the bound planner has been silent for rebind_after_s (the
-//      vision host died and came back with a new identity), the next OK plan of another
-//      writer takes over.
+//   1. One planner. The first writer whose first answer (revision 0) passes binds; a plan
+//      from any other writer is refused while the bound one is alive. Two planners on one
+//      domain is a configuration error, reported, never a race the controller loses. The
+//      bound planner is silent when it has left a request unanswered for rebind_after_s
+//      (the vision host died and came back with a new identity): then another writer's OK
+//      first answer (revision 0) to the newest request takes over. Time in which nothing
+//      was asked is not silence: a second writer answering the first request after a
+//      pause (standing, then walking) would otherwise win the binding (seen: a forger's
+//      revision took over after 1.5 s without requests, and the robot fell).
 //   2. Only answers to requests that were made: request_seq at most the newest request.
 //   3. In order: an answer to an older request than the newest one answered, or a revision
 //      not newer than the one held for that request, is ignored (late, duplicated or out of
@@ -72,8 +75,11 @@ class PlanGate {
   /// @throws std::invalid_argument naming the option when options.Validate() fails.
   explicit PlanGate(const PlanGateOptions& options = PlanGateOptions());
 
-  /// The controller made request `seq` (sequence numbers grow by one per request).
-  void NoteRequest(std::uint32_t seq) { if (seq > newest_request_) newest_request_ = seq; }
+  /// The controller made request `seq` at controller time made_at_s (sequence numbers grow
+  /// by one per request; noting the same or an older one again changes nothing).
+  void NoteRequest(std::uint32_t seq, double made_at_s);
+  /// The newest request noted.
+  std::uint32_t newest_request() const { return newest_request_; }
   /// Checks `h` at controller time now_s. Changes nothing but the bound planner's
   /// liveness (any answer of it shows it is alive).
   GateResult Check(const PlanHeader& h, double now_s);
@@ -91,7 +97,8 @@ class PlanGate {
 
   bool bound() const { return bound_; }
   const WriterId& planner() const { return planner_; }
-  /// Time since the bound planner last sent anything, s (infinity before the first).
+  /// How long the bound planner has left a request unanswered, s: 0 when it has answered
+  /// every request made, infinity before a planner is bound.
   double silence_s(double now_s) const;
   /// Plans refused for coming from a writer other than the bound planner.
   std::uint32_t foreign_plans() const { return foreign_plans_; }
@@ -103,8 +110,11 @@ class PlanGate {
   PlanGateOptions options_;
   bool bound_ = false;
   WriterId planner_;
-  double last_heard_s_ = 0.0;
   std::uint32_t newest_request_ = 0;
+  // The bound planner's newest answer's request, and when the request after it was made.
+  std::uint32_t heard_seq_ = 0;
+  std::array<double, 8> request_time_{};  // by seq % 8
+  void Heard(std::uint32_t request_seq);
   bool answered_ = false;
   std::uint32_t newest_seq_ = 0, newest_revision_ = 0;
   std::uint32_t foreign_plans_ = 0;
