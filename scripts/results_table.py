@@ -60,6 +60,33 @@ def scenario_row(group, name, rdir, cmd, secs, loads, commit):
             f"{latency(lat, 'terrain_change_to_regenerated_swing')} | {speed} | {commit} | {loads} | `{cmd}` | {secs} |")
 
 
+# What each fault test prints of what the robot did ("[fault] ..." lines), as (label, regex
+# of one number, unit): the table shows each one's range over the runs.
+FAULT_FIGURES = {
+    "VisionHostKilledMidWalkRobotStandsThenWalksOnWhenItReturns": [
+        ("standing after", r"vision host SIGKILL at step \d+: standing, planner lost, after ([\d.]+) s", " s"),
+        ("more steps", r"after [\d.]+ s and (\d+) more steps", ""),
+        ("first step after the restart", r"vision host restarted: first step after ([\d.]+) s", " s")],
+    "LinkCutForTwoSecondsRobotStandsThenWalksOn": [
+        ("steps during the cut", r"link cut 2 s at step \d+: (\d+) steps during the cut", "")],
+    "MotionHostRestartedUnderARunningVisionHostWalksTheCourseAgain": [
+        ("second step after the restart", r"motion host SIGKILL and restart: second step ([\d.]+) s", " s")],
+    "ForgedRevisionsFromAnotherWriterAreRefusedAndTheRobotCrosses": [
+        ("refused as foreign a run", r"replayed out of order: (\d+) refused as foreign", "")],
+}
+
+
+def figures(name, text):
+    out = []
+    for label, rx, unit in FAULT_FIGURES.get(name, []):
+        vals = [float(v) for v in re.findall(rx, text)]
+        if vals:
+            lo, hi = min(vals), max(vals)
+            f = (lambda v: f"{v:.2f}") if unit else (lambda v: f"{v:.0f}")
+            out.append(f"{label} {f(lo)}{'' if lo == hi else '-' + f(hi)}{unit}")
+    return "; ".join(out)
+
+
 def gtest_row(group, name, log, cmd, secs, loads, commit):
     text = open(log).read() if os.path.exists(log) else ""
     ok = len(re.findall(r"^\[       OK \] \w+\." + name + r" ", text, re.M))
@@ -68,6 +95,9 @@ def gtest_row(group, name, log, cmd, secs, loads, commit):
     other = f"failed {failed}" if failed else "none"
     if skipped:
         other += f", skipped {skipped}"
+    did = figures(name, text)
+    if did:
+        other += f" ({did})"
     return (f"| {group} | {name} | {ok} / {ok + failed} | {other} | | | | | | {commit} | {loads} | `{cmd}` (log {log}) | {secs} |")
 
 
