@@ -135,13 +135,14 @@ class TwoHostFaults : public ::testing::Test {
                         "- dds: {domain_id: " + std::to_string(kDomain) + ", transports: [udpv4]"))
         << "default.yaml's dds line changed; update this test";
     ft::WriteFile(dir_ + "/graph.yaml", graph);
-    // The course, with room in the time limit for a stop and a restart. Flat ground by
-    // default: free-running stepping stones still fall in about 1 of 20 runs whatever the
-    // fault (README results), and a CI test must not flake on that base rate; the fault
-    // behaviour asserted here is the same on any course. FOOTFALL_FAULT_COURSE=stepping_stones
-    // runs them on the stones (how the README's faults table was measured).
+    // The course, with room in the time limit for a stop and a restart: the stepping
+    // stones, free-running, two hosts in two network namespaces, as deployed (the CI test
+    // of issue 10 that walks them so). It was flat ground until the free-running stones
+    // stopped failing: 2026-12-22, 159 of 160 fault runs on the stones reached the goal
+    // (the one failure was the plan gate's, fixed; docs/results.md). FOOTFALL_FAULT_COURSE
+    // names another course of launch_configs/scenarios (flat, narrow_path, ...).
     const char* env = std::getenv("FOOTFALL_FAULT_COURSE");
-    const std::string name = env && *env ? env : "flat";
+    const std::string name = env && *env ? env : "stepping_stones";
     std::string course = ft::ReadFile(FOOTFALL_SOURCE_DIR "/launch_configs/scenarios/" + name + ".yaml");
     const auto at = course.find("time_limit_s: ");
     ASSERT_NE(at, std::string::npos) << name << ".yaml has no time limit";
