@@ -183,10 +183,21 @@ TEST(CourseFamilies, StaggeredRespectsItsRanges) {
   }
 }
 
+// Every family gives a course for every seed: a rotated line whose stones stopped fitting
+// threw for seeds 56, 69 and 257 (and `--family mixed --seed 51 --count 50` with it).
+TEST(CourseFamilies, EverySeedGivesACourse) {
+  for (const std::string family : {"staggered", "rotated_line", "touching", "sparse", "kinked_beam", "moving", "fast", "mixed"})
+    for (std::uint64_t seed = 1; seed <= 300; ++seed)
+      EXPECT_NO_THROW(GenerateCourse(family, seed)) << family << " seed " << seed;
+}
+
 TEST(CourseFamilies, RotatedLineRespectsItsRanges) {
   const RotatedLineOptions o;
   double largest_yaw = 0;
-  for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
+  std::vector<std::uint64_t> seeds;
+  for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) seeds.push_back(seed);
+  for (std::uint64_t seed : {56u, 69u, 257u}) seeds.push_back(seed);  // drawn again (EverySeedGivesACourse)
+  for (std::uint64_t seed : seeds) {
     SCOPED_TRACE(seed);
     const Scenario s = GenerateCourse("rotated_line", seed);
     ExpectCourseFrame(s, "rotated_line", seed);

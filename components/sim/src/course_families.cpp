@@ -249,35 +249,42 @@ Scenario GenerateStaggered(const StaggeredOptions& o, std::uint64_t seed, const 
 }
 
 // --- rotated_line --------------------------------------------------------------------
-Scenario GenerateRotatedLine(const RotatedLineOptions& o, std::uint64_t seed) {
-  const char* T = "RotatedLineOptions";
-  CheckRanges(o, T);
-  CheckOrder(T, "min_length_m", o.min_length_m, "max_length_m", o.max_length_m);
-  CheckOrder(T, "min_width_m", o.min_width_m, "max_width_m", o.max_width_m);
-  CheckOrder(T, "min_gap_m", o.min_gap_m, "max_gap_m", o.max_gap_m);
-  std::mt19937_64 rng = Rng(seed, 2);
+namespace {
+// A draw of stones that stopped fitting: the course is drawn again from another stream.
+struct CourseDoesNotFit : std::logic_error {
+  using std::logic_error::logic_error;
+};
+
+Scenario GenerateRotatedLineFrom(const RotatedLineOptions& o, std::uint64_t seed, std::uint64_t salt) {
+  std::mt19937_64 rng = Rng(seed, salt);
   CourseBuilder course("rotated_line", o.frame, seed);
   const std::vector<double> lines = BandLines(o.feet_band_m);
   // front[i]: the previous box's front along lines[i] (the start platform: a straight edge).
   std::vector<double> front(lines.size(), kStartFrontX);
   // Places a box of the given shape behind the previous one so that the gap along every
   // band line is within [min_gap, max_gap]; false when this shape and yaw cannot.
+  int not_covered = 0, gap_out = 0, overlaps = 0;  // why draws failed, for the error
   auto place = [&](TerrainBoxSpec* b) {
     const double cx0 = b->center.x();
     double need = -std::numeric_limits<double>::infinity();
     std::vector<double> los(lines.size());
     for (std::size_t i = 0; i < lines.size(); ++i) {
       double lo, hi;
-      if (!XInterval(*b, lines[i], &lo, &hi)) return false;  // the band is not covered
+      if (!XInterval(*b, lines[i], &lo, &hi)) return ++not_covered, false;  // the band is not covered
       los[i] = lo - cx0;
       need = std::max(need, front[i] - los[i]);
     }
     b->center.x() = Round(need + Uniform(&rng, o.min_gap_m, o.max_gap_m));
     for (std::size_t i = 0; i < lines.size(); ++i) {
       const double gap = b->center.x() + los[i] - front[i];
-      if (gap < o.min_gap_m - 1e-9 || gap > o.max_gap_m + 1e-9) return false;
+      if (gap < o.min_gap_m - 1e-9 || gap > o.max_gap_m + 1e-9) return ++gap_out, false;
     }
-    return course.Clear(*b);
+    if (!course.Clear(*b)) return ++overlaps, false;
+    return true;
+  };
+  auto why = [&] {
+    return " (" + std::to_string(not_covered) + " draws did not cover the feet band, " + std::to_string(gap_out) +
+           " broke the gap rule, " + std::to_string(overlaps) + " overlapped a placed box or the start volume)";
   };
   auto advance_front = [&](const TerrainBoxSpec& b) {
     for (std::size_t i = 0; i < lines.size(); ++i) {
@@ -304,7 +311,8 @@ Scenario GenerateRotatedLine(const RotatedLineOptions& o, std::uint64_t seed) {
               Uniform(&rng, o.min_width_m, o.max_width_m), yaw);
       ok = place(&b);
     }
-    if (!ok) throw std::logic_error("GenerateRotatedLine: no stone fits after 400 draws (seed " + std::to_string(seed) + ")");
+    if (!ok)
+      throw CourseDoesNotFit("GenerateRotatedLine: no stone fits after 400 draws (seed " + std::to_string(seed) + ")" + why());
     double far = -1e9;
     for (double c : lines) {
       double lo, hi;
@@ -323,7 +331,29 @@ Scenario GenerateRotatedLine(const RotatedLineOptions& o, std::uint64_t seed) {
                            attempt < 300 ? Uniform(&rng, -o.max_yaw_rad, o.max_yaw_rad) : prev_yaw);
     if (place(&g)) return course.Finish(g);
   }
-  throw std::logic_error("GenerateRotatedLine: the goal platform does not fit (seed " + std::to_string(seed) + ")");
+  throw CourseDoesNotFit("GenerateRotatedLine: the goal platform does not fit (seed " + std::to_string(seed) + ")" + why());
+}
+}  // namespace
+
+Scenario GenerateRotatedLine(const RotatedLineOptions& o, std::uint64_t seed) {
+  const char* T = "RotatedLineOptions";
+  CheckRanges(o, T);
+  CheckOrder(T, "min_length_m", o.min_length_m, "max_length_m", o.max_length_m);
+  CheckOrder(T, "min_width_m", o.min_width_m, "max_width_m", o.max_width_m);
+  CheckOrder(T, "min_gap_m", o.min_gap_m, "max_gap_m", o.max_gap_m);
+  // A narrow stone yawed far enough lets the feet band's lines leave it through its sides,
+  // and then no next stone keeps the gap rule on every line (seeds 56, 69 and 257 of 1-300,
+  // and 100072, course 72 of `--family mixed`): such a course is drawn again from the
+  // seed's next stream, so every seed gives a course and the others stay as they were.
+  std::string why;
+  for (std::uint64_t k = 0; k < 8; ++k) {
+    try {
+      return GenerateRotatedLineFrom(o, seed, 2 + 1000 * k);
+    } catch (const CourseDoesNotFit& e) {
+      why = e.what();
+    }
+  }
+  throw std::logic_error(why + "; 8 streams tried");
 }
 
 // --- touching ------------------------------------------------------------------------
