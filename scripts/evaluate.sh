@@ -11,6 +11,7 @@
 #
 # Environment: FOOTFALL_BUILD_DIR (default build), OUT (default out/evaluate), TRIALS
 # (default 20), FOOTFALL_EVAL_COMMIT (what the build was made from; default the tree's HEAD).
+# FOOTFALL_RESULTS_NOTE: a paragraph docs/results.md prints above the table (how the run was made).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${FOOTFALL_BUILD_DIR:-build}

@@ -115,6 +115,9 @@ def main(rows_files):
           "median over trials of unsolicited plan revisions / steps. Speed: median over successful "
           "trials, m/s from the first touchdown to the finish. Load: the 1-minute load average at the "
           "row's start and end (lock step does not depend on it; free-running does).\n")
+    note = os.environ.get("FOOTFALL_RESULTS_NOTE", "")
+    if note:
+        print(note + "\n")
     print("| group | row | success | outcomes other than success | rev/step | mapping | request to plan "
           "| terrain change to swing | speed | commit | load | command | wall s |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
