@@ -91,8 +91,13 @@ TEST(Scenarios, MovingStoneTriggersARevisedLandingMidSwing) {
   bool landed = false;
   for (const auto& t : r.touchdowns) {
     if (t.box != s4) continue;
-    landed = true;
     const auto& moved = r.boxes[static_cast<std::size_t>(s4)];
+    // Moved 8 cm forward, s4's corner sits beside s5 (their y ranges overlap by 8 cm): a
+    // foot on s5 whose centre is not over s4 may touch that corner as it rocks (recorded as
+    // a touchdown on s4 at the s5 foothold, x 1.507 against s4's centre 1.28). Not a landing
+    // on s4.
+    if (std::abs(t.sole.y() - moved.pose.translation().y()) > 0.5 * moved.size.y()) continue;
+    landed = true;
     EXPECT_LT(std::abs(t.sole.x() - moved.pose.translation().x()), 0.5 * moved.size.x() - 0.05)
         << "sole x " << t.sole.x() << " vs moved stone centre " << moved.pose.translation().x();
   }
