@@ -229,10 +229,7 @@ JointTargets WalkingController::Tick(const SensorInput& in, double t) {
 
   // State estimate and stabiliser.
   const EstimatedState& est = estimator_.Update(in, support, planned);
-  BaseSample& b = base_history_[static_cast<std::size_t>(base_history_next_)];
-  b.t = t;
-  b.pelvis = est.pelvis;
-  b.yaw = std::atan2(est.pelvis_rotation(1, 0), est.pelvis_rotation(0, 0));
+  base_history_[static_cast<std::size_t>(base_history_next_)] = BaseOf(est, t);
   base_history_next_ = (base_history_next_ + 1) % kRequestBaseHistoryTicks;
   base_history_size_ = std::min(base_history_size_ + 1, kRequestBaseHistoryTicks);
   StabiliserInput si;
@@ -488,6 +485,10 @@ bool WalkingController::FootstepRequestNeeded(double t) const {
   return false;
 }
 
+WalkingController::BaseSample WalkingController::BaseOf(const EstimatedState& est, double t) {
+  return {t, est.pelvis, std::atan2(est.pelvis_rotation(1, 0), est.pelvis_rotation(0, 0))};
+}
+
 const WalkingController::BaseSample& WalkingController::BaseAtLeastAgo(double t, double lag) const {
   // Newest first; the oldest kept when none is old enough (the first ticks of a run).
   int k = (base_history_next_ + kRequestBaseHistoryTicks - 1) % kRequestBaseHistoryTicks;
@@ -504,12 +505,8 @@ FootstepRequestInfo WalkingController::MakeFootstepRequest(double t) {
   r.command = command_;
   // Every pose of the request is relative to the base of request_pose_lag_s ago, and the
   // request is stamped then: the footholds do not move, and the VIO has that instant.
-  BaseSample now;
-  const EstimatedState& est = estimator_.state();
-  now.t = t;
-  now.pelvis = est.pelvis;
-  now.yaw = std::atan2(est.pelvis_rotation(1, 0), est.pelvis_rotation(0, 0));
-  const BaseSample& base = base_history_size_ > 0 ? BaseAtLeastAgo(t, options_.request_pose_lag_s) : now;
+  const BaseSample base =
+      base_history_size_ > 0 ? BaseAtLeastAgo(t, options_.request_pose_lag_s) : BaseOf(estimator_.state(), t);
   r.stamp = base.t;
   const double base_yaw = base.yaw;
   const Eigen::Vector3d& origin = base.pelvis;

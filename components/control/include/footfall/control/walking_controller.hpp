@@ -262,6 +262,7 @@ class WalkingController {
   std::array<BaseSample, kRequestBaseHistoryTicks> base_history_{};
   int base_history_size_ = 0, base_history_next_ = 0;
   const BaseSample& BaseAtLeastAgo(double t, double lag) const;
+  static BaseSample BaseOf(const EstimatedState& est, double t);  // the levelled base at t
   std::uint32_t plans_accepted_ = 0, plans_rejected_ = 0;
   ChangeResult last_rejection_;
   ControllerSignals signals_;
